@@ -1,0 +1,34 @@
+#pragma once
+/// \file
+/// A texture set: colour, height, normal and displacement maps plus a manifest, and the
+/// writer that puts it on disk atomically (see shared/design.md for the file formats).
+
+#include <filesystem>
+#include <string>
+
+#include <OpenImageIO/imagebuf.h>
+#include <nlohmann/json.hpp>
+
+namespace texgen::core {
+
+/// The maps of a texture set, in memory, as float images of equal size.
+struct TextureSet {
+  std::string name = "texture";  ///< file prefix: <dir>/<name>_basecolor.png etc.
+  OIIO::ImageBuf basecolor;      ///< 3 channels, linear RGB in [0,1]
+  OIIO::ImageBuf height;         ///< 1 channel, object units along the normal
+  OIIO::ImageBuf normal;         ///< 3 channels, unit tangent-space normals (OpenGL: +Y up)
+  /// |height| bound in object units: the height PNG stores 0.5 + height / (2 * amplitude).
+  float height_amplitude = 1.0f;
+  /// Manifest: generator, version, parameters, seed, sizes, colour spaces, timings...
+  /// The writer adds file names, colour spaces and the height encoding.
+  nlohmann::json manifest = nlohmann::json::object();
+};
+
+/// Writes `<dir>/<name>_basecolor.png` (8-bit sRGB), `_height.png` (16-bit linear,
+/// mid-level 0.5), `_normal.png` (8-bit tangent space, OpenGL), `_displacement.exr`
+/// (32-bit float, object units) and `<name>.json`. Creates `dir` if needed. All files are
+/// written under temporary names and renamed only when every one succeeded, so a failure
+/// leaves no partial set. Throws core::Error naming the file and the reason.
+void write_texture_set(const TextureSet& set, const std::filesystem::path& dir);
+
+}  // namespace texgen::core

@@ -1,0 +1,36 @@
+#pragma once
+/// \file
+/// The 2D tile domain: evaluates a field over a square image lying in the plane z = `z`,
+/// covering [0, extent)^2 in object units, and produces a texture set.
+
+#include <cstdint>
+
+#include "texgen/core/field.hpp"
+#include "texgen/core/progress.hpp"
+#include "texgen/core/texture_set.hpp"
+
+namespace texgen::core {
+
+/// A sub-rectangle of the full image, in pixels, origin top-left.
+struct PixelRegion {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+/// Where and how finely a tile is sampled.
+struct TileDomain {
+  int size = 1024;        ///< full image edge in pixels, 1..32768; default 1024
+  double extent = 1.0;    ///< edge of the tile in object units, > 0; default 1
+  double z = 0.0;         ///< plane the tile lies in, object units; default 0
+  /// Rendered part of the image; width/height 0 = the whole image. Pixel (i, j) of the
+  /// full image is the sample at u = (i + 0.5) / size, v = 1 - (j + 0.5) / size, so any
+  /// region equals the same crop of the full image bit for bit.
+  PixelRegion region{};
+};
+
+/// Evaluates `field` at every texel of `domain.region` (footprint = extent / size) with
+/// `threads` worker threads (0 = all cores) and returns the maps. The normal map comes
+/// from the field's analytic height gradient. Deterministic whatever the thread count.
+TextureSet bake_tile(const Field& field, const TileDomain& domain, int threads,
+                     Progress& progress);
+
+}  // namespace texgen::core

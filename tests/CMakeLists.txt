@@ -1,0 +1,26 @@
+# One test executable per library folder, mirroring the headers; CLI tests run the binary.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(TEXGEN_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
+
+function(texgen_test_suite name dir)
+  file(GLOB sources CONFIGURE_DEPENDS ${dir}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main texgen_compile_options)
+  target_compile_definitions(${name} PRIVATE
+    TEXGEN_EXE="$<TARGET_FILE:texgen>"
+    TEXGEN_SHARED_DATA="${TEXGEN_SHARED_DATA}"
+    TEXGEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+texgen_test_suite(core_tests core texgen::core TBB::tbb)
+texgen_test_suite(procedural_tests procedural texgen::procedural texgen::core hwy::hwy TBB::tbb)
+texgen_test_suite(cli_tests cli texgen::core)
+if(TARGET cli_tests)
+  add_dependencies(cli_tests texgen)
+endif()
