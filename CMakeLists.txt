@@ -17,6 +17,9 @@ include(cmake/Warnings.cmake)
 
 add_subdirectory(core)
 add_subdirectory(procedural)
+if(EXISTS ${PROJECT_SOURCE_DIR}/surfaces/CMakeLists.txt)
+  add_subdirectory(surfaces)
+endif()
 add_subdirectory(tools)
 
 if(TEXGEN_BUILD_TESTS)

@@ -1,0 +1,20 @@
+#pragma once
+/// \file
+/// Options every subcommand shares, and the registration hook each subcommand file provides.
+
+#include <CLI/CLI.hpp>
+
+namespace texgen::cli {
+
+/// Set by the top-level flags before any subcommand runs.
+struct GlobalOptions {
+  bool quiet = false;  ///< --quiet: no progress on stderr
+  int threads = 0;     ///< --threads N: worker threads, 0 = all cores
+};
+
+/// Each subcommand file defines one of these; main.cpp calls them all. A subcommand's
+/// callback does its work and throws core::Error (or std::exception) on failure.
+void register_solid(CLI::App& app, const GlobalOptions& global);
+void register_bench(CLI::App& app, const GlobalOptions& global);
+
+}  // namespace texgen::cli
