@@ -16,5 +16,6 @@ struct GlobalOptions {
 /// callback does its work and throws core::Error (or std::exception) on failure.
 void register_solid(CLI::App& app, const GlobalOptions& global);
 void register_bench(CLI::App& app, const GlobalOptions& global);
+void register_mesh(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace texgen::cli

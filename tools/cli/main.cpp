@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   app.fallthrough();
 
   register_solid(app, global);
+  register_mesh(app, global);
   register_bench(app, global);
 
   try {
