@@ -2,6 +2,9 @@
 /// \file
 /// Options every subcommand shares, and the registration hook each subcommand file provides.
 
+#include <string>
+#include <vector>
+
 #include <CLI/CLI.hpp>
 
 namespace texgen::cli {
@@ -10,6 +13,8 @@ namespace texgen::cli {
 struct GlobalOptions {
   bool quiet = false;  ///< --quiet: no progress on stderr
   int threads = 0;     ///< --threads N: worker threads, 0 = all cores
+  /// The program's arguments as given (argv), recorded in manifests.
+  std::vector<std::string> command_line;
 };
 
 /// Each subcommand file defines one of these; main.cpp calls them all. A subcommand's

@@ -1,17 +1,62 @@
 // texgen: the command-line program. Parses the global flags, dispatches to subcommands,
 // and turns every failure into one line `texgen: <what> (<why>)` with a non-zero exit.
 
+// GCC 12 reports a false -Wnull-dereference inside CLI11's string splitting once it is
+// inlined here (a bare `CLI::App` with one flag is enough to trigger it).
+#pragma GCC diagnostic ignored "-Wnull-dereference"
+
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "global_options.hpp"
 
+namespace {
+
+/// Errors are printed on one line, whatever the message holds.
+std::string one_line(std::string message) {
+  std::replace(message.begin(), message.end(), '\n', ' ');
+  std::replace(message.begin(), message.end(), '\r', ' ');
+  return message;
+}
+
+/// "texgen solid --help" when the error happened inside `texgen solid`, else "texgen --help".
+std::string help_hint(const CLI::App& app) {
+  std::string command = "texgen";
+  const CLI::App* current = &app;
+  while (!current->get_subcommands().empty()) {
+    current = current->get_subcommands().front();
+    command += " " + current->get_name();
+  }
+  return command + " --help";
+}
+
+/// CLI11 reports a mistyped subcommand as "A subcommand is required"; name it instead.
+std::string parse_error_message(const CLI::App& app, const CLI::ParseError& error) {
+  if (dynamic_cast<const CLI::RequiredError*>(&error) != nullptr && app.get_subcommands().empty() &&
+      !app.remaining().empty()) {
+    std::string valid;
+    for (const CLI::App* subcommand : app.get_subcommands({})) {
+      valid += (valid.empty() ? "" : ", ") + subcommand->get_name();
+    }
+    return "unknown subcommand '" + app.remaining().front() + "' (valid: " + valid + "; see " +
+           help_hint(app) + ")";
+  }
+  return one_line(error.what()) + " (see " + help_hint(app) + ")";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace texgen::cli;
   GlobalOptions global;
+  for (int i = 0; i < argc; ++i) {
+    global.command_line.emplace_back(argv[i] != nullptr ? argv[i] : "");
+  }
   CLI::App app{
       "texgen: procedural and synthesized texture sets (colour, height, normal, "
       "displacement maps)"};
@@ -36,10 +81,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "texgen: " << e.what() << " (see texgen --help)\n";
+    std::cerr << "texgen: " << parse_error_message(app, e) << "\n";
     return e.get_exit_code() == 0 ? 2 : e.get_exit_code();
   } catch (const std::exception& e) {
-    std::cerr << "texgen: " << e.what() << "\n";
+    std::cerr << "texgen: " << one_line(e.what()) << "\n";
     return 1;
   }
   return 0;

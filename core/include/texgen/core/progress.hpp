@@ -23,6 +23,9 @@ class Progress {
   /// Records `units` more units done. Cheap when disabled.
   void advance(std::size_t units);
 
+  /// Units recorded so far (may exceed the total).
+  std::size_t done() const noexcept { return done_.load(std::memory_order_relaxed); }
+
   /// A progress object that never prints.
   static Progress& silent();
 

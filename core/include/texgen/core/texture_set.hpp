@@ -24,11 +24,23 @@ struct TextureSet {
   nlohmann::json manifest = nlohmann::json::object();
 };
 
+/// Checks that `name` can prefix the set's files: non-empty, not "." or "..", no '/' or '\\'.
+/// Throws core::Error otherwise.
+void check_texture_set_name(const std::string& name);
+
+/// Creates `dir` (and its parents) if missing and checks that files can be created in it.
+/// write_texture_set does this itself; call it first to fail before long work.
+/// Throws core::Error naming the folder and the reason.
+void prepare_output_folder(const std::filesystem::path& dir);
+
 /// Writes `<dir>/<name>_basecolor.png` (8-bit sRGB), `_height.png` (16-bit linear,
 /// mid-level 0.5), `_normal.png` (8-bit tangent space, OpenGL), `_displacement.exr`
 /// (32-bit float, object units) and `<name>.json`. Creates `dir` if needed. All files are
 /// written under temporary names and renamed only when every one succeeded, so a failure
 /// leaves no partial set. Throws core::Error naming the file and the reason.
+/// The manifest gains "files", "color_spaces", "height_encoding", "normal_convention" and
+/// "timings_ms"."write_maps". The maps are encoded and written in parallel (TBB, in the
+/// caller's task arena); the bytes do not depend on it.
 void write_texture_set(const TextureSet& set, const std::filesystem::path& dir);
 
 }  // namespace texgen::core

@@ -18,9 +18,9 @@ struct PixelRegion {
 
 /// Where and how finely a tile is sampled.
 struct TileDomain {
-  int size = 1024;        ///< full image edge in pixels, 1..32768; default 1024
-  double extent = 1.0;    ///< edge of the tile in object units, > 0; default 1
-  double z = 0.0;         ///< plane the tile lies in, object units; default 0
+  int size = 1024;      ///< full image edge in pixels, 1..32768; default 1024
+  double extent = 1.0;  ///< edge of the tile in object units, > 0; default 1
+  double z = 0.0;       ///< plane the tile lies in, object units; default 0
   /// Rendered part of the image; width/height 0 = the whole image. Pixel (i, j) of the
   /// full image is the sample at u = (i + 0.5) / size, v = 1 - (j + 0.5) / size, so any
   /// region equals the same crop of the full image bit for bit.
@@ -29,8 +29,12 @@ struct TileDomain {
 
 /// Evaluates `field` at every texel of `domain.region` (footprint = extent / size) with
 /// `threads` worker threads (0 = all cores) and returns the maps. The normal map comes
-/// from the field's analytic height gradient. Deterministic whatever the thread count.
-TextureSet bake_tile(const Field& field, const TileDomain& domain, int threads,
-                     Progress& progress);
+/// from the field's analytic height gradient (central differences over half a texel when
+/// the field has none). Deterministic whatever the thread count or region split.
+/// `progress` advances by one unit per rendered row: give it a total of the region height.
+/// The manifest holds generator, parameters, size, region, extent, z and timings_ms.bake.
+/// Throws core::Error for a size outside 1..32768, an extent <= 0, a region outside the
+/// image, threads < 0 or maps larger than the machine's memory.
+TextureSet bake_tile(const Field& field, const TileDomain& domain, int threads, Progress& progress);
 
 }  // namespace texgen::core

@@ -4,7 +4,9 @@
 /// position and footprint, built from the noise API, exposed as core::Field.
 
 #include <cstdint>
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,9 +21,14 @@ struct ParameterInfo {
   std::string name;         ///< key in presets and `--set k=v`
   std::string unit;         ///< e.g. "object units", "cycles/unit", "" for unitless
   std::string description;  ///< one line
+  /// Its JSON type is the parameter's type: a number (a float; integers are accepted), a
+  /// string (one of `choices`), an array of 3 numbers (a vector; min/max bound each
+  /// component), or an array of colour stops (a ramp, see color_ramp.hpp).
   nlohmann::json default_value;
   double min = 0.0;  ///< inclusive range for numbers (ignored for strings / ramps)
   double max = 0.0;
+  /// Allowed values of a string parameter (empty for other kinds).
+  std::vector<std::string> choices = {};
 };
 
 /// A solid pattern and its parameters.
@@ -39,14 +46,43 @@ struct SolidOptions {
   std::uint64_t seed = 0;  ///< noise seed, any 64-bit value; default 0
   /// > 0: the texture is exactly periodic in x and y with this period (object units), so
   /// a tile of that extent wraps seamlessly. 0 = aperiodic. Default 0.
+  /// To be periodic, every noise frequency (and marble's vein frequency along x and y) is
+  /// rounded to the nearest non-zero whole number of cycles per period, and lacunarities to
+  /// the nearest integer >= 2; parameters() then records the effective values and, under
+  /// "tiling_adjustments", what was requested. Wood and marble need further conditions, see
+  /// their parameter docs (solid_patterns()).
   double tile_period = 0.0;
 };
 
 /// Builds pattern `name` with `parameters` (a JSON object; missing keys take defaults).
 /// Throws core::Error for an unknown pattern (listing the valid ones), an unknown key
 /// (listing the valid keys), a wrong type or an out-of-range value (stating the range).
-std::unique_ptr<core::Field> make_solid(const std::string& name,
-                                        const nlohmann::json& parameters,
+/// The returned field's parameters() holds every parameter (defaults filled in, effective
+/// values after tiling adjustments), plus "seed", "tile_period" and "tiling_adjustments".
+std::unique_ptr<core::Field> make_solid(const std::string& name, const nlohmann::json& parameters,
                                         const SolidOptions& options);
+
+/// A preset file: `{"pattern": "...", "seed": N (optional), "parameters": {...}}`.
+struct SolidPreset {
+  std::string pattern;                                   ///< a name from solid_patterns()
+  std::optional<std::uint64_t> seed;                     ///< seed stored in the preset, if any
+  nlohmann::json parameters = nlohmann::json::object();  ///< pattern parameters
+};
+
+/// Checks the preset form (not the parameters: make_solid does). `context` names the source
+/// in errors. Throws core::Error.
+SolidPreset parse_solid_preset(const nlohmann::json& preset, const std::string& context);
+
+/// Folder of the presets shipped with texgen (procedural/presets in the source tree).
+std::filesystem::path solid_preset_directory();
+
+/// Names of the shipped presets ("marble-white", ...), sorted; file stems in
+/// solid_preset_directory().
+std::vector<std::string> solid_preset_names();
+
+/// Loads `name_or_path`: an existing file path, or else a shipped preset name such as
+/// "marble-white" (".json" optional). Throws core::Error for an unreadable file, invalid
+/// JSON or form, or an unknown name (listing the shipped ones).
+SolidPreset load_solid_preset(const std::string& name_or_path);
 
 }  // namespace texgen::procedural

@@ -1,0 +1,135 @@
+// Internal: fractal sums (none, fBm, turbulence, ridged) with band limiting, and the domain
+// warp, over any basis kernel. Per-target header.
+
+#if defined(TEXGEN_NOISE_FRACTAL_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef TEXGEN_NOISE_FRACTAL_INL_H_
+#undef TEXGEN_NOISE_FRACTAL_INL_H_
+#else
+#define TEXGEN_NOISE_FRACTAL_INL_H_
+#endif
+
+#include "noise_plan.h"
+#include "noise_simd-inl.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace texgen::procedural::detail::HWY_NAMESPACE {
+
+/// Weight of an octave of frequency f for filter width w: 1 for f w <= 1/4, 0 for f w >= 1/2,
+/// smoothstep in between. Depends on w only, so gradients stay exact.
+template <class DF>
+HWY_INLINE VF<DF> BandWeight(DF df, VF<DF> fw) {
+  const auto s =
+      hn::Min(hn::Max(hn::Mul(hn::Sub(fw, hn::Set(df, 0.25f)), hn::Set(df, 4.0f)), hn::Zero(df)),
+              hn::Set(df, 1.0f));
+  const auto smooth = hn::Mul(hn::Mul(s, s), hn::Sub(hn::Set(df, 3.0f), hn::Add(s, s)));
+  return hn::Sub(hn::Set(df, 1.0f), smooth);
+}
+
+/// One fractal sum of Basis at positions p (position units). Octaves faded out by the
+/// footprint contribute the mean of their term; octaves whose weight is 0 in every lane are
+/// skipped (frequencies grow, so all later ones are skipped too). Every lane's bits depend on
+/// that lane only.
+template <class Basis, bool kGrad, class DF>
+HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& p, VF<DF> footprint,
+                           bool band_limited, VF<DF>& value, VF<DF>* grad) {
+  constexpr int kDims = Basis::kDimensions;
+  const DD<DF> dd;
+  auto sum = hn::Zero(df);
+  VF<DF> gsum[kDims];
+  TEXGEN_NOISE_UNROLL
+  for (int a = 0; a < kDims; ++a) gsum[a] = hn::Zero(df);
+  const auto mean = hn::Set(df, plan.term_mean);
+  const auto sign_bit = hn::SignBit(df);
+
+  for (int k = 0; k < plan.octave_count; ++k) {
+    const OctavePlan& octave = plan.octaves[static_cast<std::size_t>(k)];
+    auto amplitude = hn::Set(df, octave.amplitude);
+    auto active = hn::FirstN(df, hn::Lanes(df));
+    if (band_limited) {
+      const auto fw = hn::Mul(footprint, hn::Set(df, octave.frequency_f));
+      if (hn::AllTrue(df, hn::Ge(fw, hn::Set(df, 0.5f)))) break;
+      const auto weight = BandWeight(df, fw);
+      amplitude = hn::Mul(amplitude, weight);
+      active = hn::Gt(weight, hn::Zero(df));
+    }
+    Positions<DF> q;
+    const auto frequency = hn::Set(dd, octave.frequency);
+    TEXGEN_NOISE_UNROLL
+    for (int a = 0; a < kDims; ++a) {
+      q.lo[a] = hn::Mul(p.lo[a], frequency);
+      q.hi[a] = hn::Mul(p.hi[a], frequency);
+    }
+    VF<DF> n = hn::Zero(df);
+    VF<DF> dn[kDims];
+    Basis::template Eval<kGrad>(df, plan, octave, q, n, dn);
+
+    // term(n) and the factor d term / d n (as a sign flip and scale of dn).
+    VF<DF> term = n;
+    VF<DF> dscale = hn::Set(df, 1.0f);
+    if (plan.kind == Fractal::turbulence) {
+      term = hn::Abs(n);
+      dscale = hn::Or(dscale, hn::And(n, sign_bit));  // sign(n)
+    } else if (plan.kind == Fractal::ridged) {
+      const auto ridge = hn::Sub(hn::Set(df, plan.ridge_offset), hn::Abs(n));
+      term = hn::Mul(ridge, ridge);
+      // d/dn (offset - |n|)^2 = -2 (offset - |n|) sign(n)
+      dscale = hn::Xor(hn::Mul(hn::Set(df, -2.0f), ridge), hn::And(n, sign_bit));
+    }
+    const auto contribution = hn::Mul(amplitude, hn::Sub(term, mean));
+    sum = hn::IfThenElse(active, hn::Add(sum, contribution), sum);
+    if constexpr (kGrad) {
+      const auto factor = hn::Mul(hn::Mul(amplitude, hn::Set(df, octave.frequency_f)), dscale);
+      TEXGEN_NOISE_UNROLL
+      for (int a = 0; a < kDims; ++a) {
+        gsum[a] = hn::IfThenElse(active, hn::Add(gsum[a], hn::Mul(factor, dn[a])), gsum[a]);
+      }
+    }
+  }
+  const auto norm = hn::Set(df, plan.normalisation);
+  value = hn::Mul(hn::Add(sum, hn::Set(df, plan.mean_total)), norm);
+  if constexpr (kGrad) {
+    TEXGEN_NOISE_UNROLL
+    for (int a = 0; a < kDims; ++a) grad[a] = hn::Mul(gsum[a], norm);
+  }
+}
+
+/// The whole noise: optional domain warp p' = p + a W(p), then the fractal sum at p'.
+/// Gradient by the chain rule: grad = (I + a J_W)^T grad f(p').
+template <class Basis, bool kGrad, class DF>
+HWY_INLINE void EvaluateNoise(DF df, const NoisePlan& plan, Positions<DF> p, VF<DF> footprint,
+                              bool band_limited, VF<DF>& value, VF<DF>* grad) {
+  constexpr int kDims = Basis::kDimensions;
+  if (!plan.warped) {
+    FractalSum<Basis, kGrad>(df, plan.main, p, footprint, band_limited, value, grad);
+    return;
+  }
+  const DD<DF> dd;
+  VF<DF> jacobian[kDims][kDims];
+  const auto amplitude = hn::Set(dd, plan.warp_amplitude);
+  Positions<DF> warped = p;
+  TEXGEN_NOISE_UNROLL
+  for (int i = 0; i < kDims; ++i) {
+    VF<DF> w;
+    FractalSum<Basis, kGrad>(df, plan.warp[static_cast<std::size_t>(i)], p, footprint, band_limited,
+                             w, jacobian[i]);
+    warped.lo[i] = hn::Add(p.lo[i], hn::Mul(amplitude, PromoteLower(df, w)));
+    warped.hi[i] = hn::Add(p.hi[i], hn::Mul(amplitude, PromoteUpper(df, w)));
+  }
+  VF<DF> g[kDims];
+  FractalSum<Basis, kGrad>(df, plan.main, warped, footprint, band_limited, value, g);
+  if constexpr (kGrad) {
+    const auto a = hn::Set(df, plan.warp_amplitude_f);
+    TEXGEN_NOISE_UNROLL
+    for (int j = 0; j < kDims; ++j) {
+      auto chain = hn::Mul(g[0], jacobian[0][j]);
+      TEXGEN_NOISE_UNROLL
+      for (int i = 1; i < kDims; ++i) chain = hn::Add(chain, hn::Mul(g[i], jacobian[i][j]));
+      grad[j] = hn::Add(g[j], hn::Mul(a, chain));
+    }
+  }
+}
+
+}  // namespace texgen::procedural::detail::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif  // include guard toggle

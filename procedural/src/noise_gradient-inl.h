@@ -1,0 +1,218 @@
+// Internal: improved gradient noise (Perlin 2002) in 2D, 3D and 4D, value and analytic
+// gradient from one kernel. Per-target header.
+
+#if defined(TEXGEN_NOISE_GRADIENT_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef TEXGEN_NOISE_GRADIENT_INL_H_
+#undef TEXGEN_NOISE_GRADIENT_INL_H_
+#else
+#define TEXGEN_NOISE_GRADIENT_INL_H_
+#endif
+
+#include <type_traits>
+
+#include "noise_interp-inl.h"
+#include "noise_lattice-inl.h"
+#include "noise_simd-inl.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace texgen::procedural::detail::HWY_NAMESPACE {
+
+/// Sign mask (bit 31) from bit `kBit` of small integers g.
+template <int kBit, class DF>
+HWY_INLINE VF<DF> SignFromBit(DF df, VU<DF> g) {
+  const DU<DF> du;
+  return hn::BitCast(df, hn::ShiftLeft<31 - kBit>(hn::And(g, hn::Set(du, 1u << kBit))));
+}
+
+/// Dot product of a 2D corner gradient with the offset (x, y). 8 gradients (±1, ±2) and
+/// (±2, ±1) from the top 3 hash bits; `g` receives the gradient when kGrad.
+template <bool kGrad, class DF>
+HWY_INLINE VF<DF> GradientDot2(DF df, VU<DF> hash, const VF<DF>* p, VF<DF>* g) {
+  const DU<DF> du;
+  const auto bits = hn::ShiftRight<29>(hash);
+  const auto swap = hn::RebindMask(df, hn::Ne(hn::And(bits, hn::Set(du, 4u)), hn::Zero(du)));
+  const auto u = hn::IfThenElse(swap, p[1], p[0]);
+  const auto v = hn::IfThenElse(swap, p[0], p[1]);
+  const auto s1 = SignFromBit<0>(df, bits);
+  const auto s2 = SignFromBit<1>(df, bits);
+  if constexpr (kGrad) {
+    const auto one = hn::Set(df, 1.0f);
+    const auto su = hn::Xor(one, s1);
+    const auto sv2 = hn::Xor(hn::Set(df, 2.0f), s2);
+    g[0] = hn::IfThenElse(swap, sv2, su);
+    g[1] = hn::IfThenElse(swap, su, sv2);
+  }
+  return hn::Add(hn::Xor(u, s1), hn::Xor(hn::Add(v, v), s2));
+}
+
+/// Perlin's reference 3D gradients (12 edges of the cube padded to 16), indexed by h.
+alignas(64) inline constexpr float kGradient3X[16] = {1, -1, 1, -1, 1, -1, 1,  -1,
+                                                      0, 0,  0, 0,  1, 0,  -1, 0};
+alignas(64) inline constexpr float kGradient3Y[16] = {1, 1,  -1, -1, 0, 0,  0, 0,
+                                                      1, -1, 1,  -1, 1, -1, 1, -1};
+alignas(64) inline constexpr float kGradient3Z[16] = {0, 0, 0,  0,  1, 1, -1, -1,
+                                                      1, 1, -1, -1, 0, 1, 0,  -1};
+
+/// Perlin's reference 3D gradient choice from the top 4 hash bits; the dot product is
+/// g.x x + g.y y + g.z z on every target (so every target gives the same bits). 16-lane AVX3
+/// vectors look the components up in registers; other vectors select them.
+template <bool kGrad, class DF>
+HWY_INLINE VF<DF> GradientDot3(DF df, VU<DF> hash, const VF<DF>* p, VF<DF>* g) {
+  const DI<DF> di;
+  const auto bits = hn::ShiftRight<28>(hash);
+  VF<DF> gx, gy, gz;
+  bool looked_up = false;
+#if HWY_TARGET == HWY_AVX3
+  if constexpr (std::is_same_v<DF, hn::Full512<float>>) {
+    const auto index = hn::IndicesFromVec(df, hn::BitCast(di, bits));
+    gx = hn::TableLookupLanes(hn::Load(df, kGradient3X), index);
+    gy = hn::TableLookupLanes(hn::Load(df, kGradient3Y), index);
+    gz = hn::TableLookupLanes(hn::Load(df, kGradient3Z), index);
+    looked_up = true;
+  }
+#endif
+  if (!looked_up) {
+    // Perlin's grad(): u = h < 8 ? x : y; v = h < 4 ? y : (h == 12 || h == 14 ? x : z).
+    const auto g13 = hn::And(hn::BitCast(di, bits), hn::Set(di, 13));
+    const auto u_is_x = hn::RebindMask(df, hn::Lt(g13, hn::Set(di, 8)));
+    const auto v_is_y = hn::RebindMask(df, hn::Lt(g13, hn::Set(di, 2)));
+    const auto v_is_x = hn::RebindMask(df, hn::Eq(g13, hn::Set(di, 12)));
+    const auto one = hn::Set(df, 1.0f);
+    const auto su = hn::Xor(one, SignFromBit<0>(df, bits));
+    const auto sv = hn::Xor(one, SignFromBit<1>(df, bits));
+    gx = hn::Add(hn::IfThenElseZero(u_is_x, su), hn::IfThenElseZero(v_is_x, sv));
+    gy = hn::Add(hn::IfThenZeroElse(u_is_x, su), hn::IfThenElseZero(v_is_y, sv));
+    gz = hn::IfThenZeroElse(hn::Or(v_is_x, v_is_y), sv);
+  }
+  if constexpr (kGrad) {
+    g[0] = gx;
+    g[1] = gy;
+    g[2] = gz;
+  }
+  return hn::Add(hn::Add(hn::Mul(gx, p[0]), hn::Mul(gy, p[1])), hn::Mul(gz, p[2]));
+}
+
+/// 32 edge gradients of the tesseract (one zero component, three ±1), top 5 hash bits.
+template <bool kGrad, class DF>
+HWY_INLINE VF<DF> GradientDot4(DF df, VU<DF> hash, const VF<DF>* p, VF<DF>* g) {
+  const DI<DF> di;
+  const auto bits = hn::ShiftRight<27>(hash);
+  const auto gi = hn::BitCast(di, bits);
+  const auto below24 = hn::RebindMask(df, hn::Lt(gi, hn::Set(di, 24)));
+  const auto below16 = hn::RebindMask(df, hn::Lt(gi, hn::Set(di, 16)));
+  const auto below8 = hn::RebindMask(df, hn::Lt(gi, hn::Set(di, 8)));
+  const auto u = hn::IfThenElse(below24, p[0], p[1]);
+  const auto v = hn::IfThenElse(below16, p[1], p[2]);
+  const auto w = hn::IfThenElse(below8, p[2], p[3]);
+  const auto s1 = SignFromBit<0>(df, bits);
+  const auto s2 = SignFromBit<1>(df, bits);
+  const auto s3 = SignFromBit<2>(df, bits);
+  if constexpr (kGrad) {
+    const auto one = hn::Set(df, 1.0f);
+    const auto su = hn::Xor(one, s1);
+    const auto sv = hn::Xor(one, s2);
+    const auto sw = hn::Xor(one, s3);
+    g[0] = hn::IfThenElseZero(below24, su);
+    g[1] = hn::Add(hn::IfThenZeroElse(below24, su), hn::IfThenElseZero(below16, sv));
+    g[2] = hn::Add(hn::IfThenZeroElse(below16, sv), hn::IfThenElseZero(below8, sw));
+    g[3] = hn::IfThenZeroElse(below8, sw);
+  }
+  return hn::Add(hn::Add(hn::Xor(u, s1), hn::Xor(v, s2)), hn::Xor(w, s3));
+}
+
+template <int kDims, bool kGrad, class DF>
+HWY_INLINE VF<DF> GradientDot(DF df, VU<DF> hash, const VF<DF>* p, VF<DF>* g) {
+  if constexpr (kDims == 2) return GradientDot2<kGrad>(df, hash, p, g);
+  if constexpr (kDims == 3) return GradientDot3<kGrad>(df, hash, p, g);
+  if constexpr (kDims == 4) return GradientDot4<kGrad>(df, hash, p, g);
+}
+
+/// Scale bringing each dimension's gradient noise to about [-1, 1].
+template <int kDims>
+inline constexpr float kGradientNoiseScale = kDims == 2 ? 0.65f : (kDims == 3 ? 1.0f : 0.9f);
+
+/// Splits every axis of q into cells; `keys[c]` is the XOR of the axis keys of corner c.
+template <int kDims, class DF>
+HWY_INLINE void LatticeCorners(DF df, const OctavePlan& octave, const Positions<DF>& q, VF<DF>* t,
+                               VU<DF>* keys) {
+  AxisCell<DF> cell[kDims];
+  TEXGEN_NOISE_UNROLL
+  for (int a = 0; a < kDims; ++a) {
+    const auto axis = static_cast<std::size_t>(a);
+    cell[a] = SplitAxis(df, q.lo[a], q.hi[a], a, octave.period[axis], octave.inv_period[axis],
+                        a == 0 ? octave.key : 0u);
+    t[a] = cell[a].t;
+  }
+  keys[0] = cell[0].k0;
+  keys[1] = cell[0].k1;
+  TEXGEN_NOISE_UNROLL
+  for (int a = 1; a < kDims; ++a) {
+    const int n = 1 << a;
+    TEXGEN_NOISE_UNROLL
+    for (int j = 0; j < n; ++j) {
+      keys[j + n] = hn::Xor(keys[j], cell[a].k1);
+      keys[j] = hn::Xor(keys[j], cell[a].k0);
+    }
+  }
+}
+
+/// Improved gradient noise, kDims = 2, 3 or 4. Value about [-1, 1]; `grad` (kGrad) is the
+/// derivative with respect to the lattice coordinate q.
+template <int kDims>
+struct GradientBasis {
+  static constexpr int kDimensions = kDims;
+
+  template <bool kGrad, class DF>
+  static HWY_INLINE void Eval(DF df, const FractalPlan& /*plan*/, const OctavePlan& octave,
+                              const Positions<DF>& q, VF<DF>& value, VF<DF>* grad) {
+    constexpr int kCorners = 1 << kDims;
+    VF<DF> t[kDims];
+    VU<DF> keys[kCorners];
+    LatticeCorners<kDims>(df, octave, q, t, keys);
+    VF<DF> offset[2][kDims];
+    VF<DF> fade[kDims];
+    TEXGEN_NOISE_UNROLL
+    for (int a = 0; a < kDims; ++a) {
+      offset[0][a] = t[a];
+      offset[1][a] = hn::Sub(t[a], hn::Set(df, 1.0f));
+      fade[a] = Fade(df, t[a], offset[1][a]);
+    }
+    VF<DF> dots[kCorners];
+    VF<DF> corner_grad[kDims][kCorners];
+    TEXGEN_NOISE_UNROLL
+    for (int c = 0; c < kCorners; ++c) {
+      VF<DF> p[kDims];
+      TEXGEN_NOISE_UNROLL
+      for (int a = 0; a < kDims; ++a) p[a] = offset[(c >> a) & 1][a];
+      VF<DF> g[kDims];
+      dots[c] = GradientDot<kDims, kGrad>(df, MixCorner(df, keys[c]), p, g);
+      if constexpr (kGrad) {
+        TEXGEN_NOISE_UNROLL
+        for (int a = 0; a < kDims; ++a) corner_grad[a][c] = g[a];
+      }
+    }
+    const auto scale = hn::Set(df, kGradientNoiseScale<kDims>);
+    if constexpr (!kGrad) {
+      value = Multilinear<kDims>(dots, fade);
+      if constexpr (kDims != 3) value = hn::Mul(value, scale);
+    } else {
+      VF<DF> dfade[kDims];
+      value = MultilinearWithDerivatives<kDims>(dots, fade, dfade);
+      TEXGEN_NOISE_UNROLL
+      for (int a = 0; a < kDims; ++a) {
+        grad[a] = hn::Add(Multilinear<kDims>(corner_grad[a], fade),
+                          hn::Mul(FadeDerivative(df, t[a]), dfade[a]));
+      }
+      if constexpr (kDims != 3) {
+        value = hn::Mul(value, scale);
+        TEXGEN_NOISE_UNROLL
+        for (int a = 0; a < kDims; ++a) grad[a] = hn::Mul(grad[a], scale);
+      }
+    }
+  }
+};
+
+}  // namespace texgen::procedural::detail::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif  // include guard toggle

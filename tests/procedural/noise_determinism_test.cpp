@@ -1,0 +1,162 @@
+// Bit-identical results: single point vs batch, any batch split, every compiled Highway
+// target; and a golden hash that catches any accidental change of the function.
+
+#include "../../procedural/src/noise_targets.h"  // the targets the library was built for
+
+#include <gtest/gtest.h>
+
+#include "hwy/targets.h"
+#include "noise_test_support.h"
+
+namespace texgen::procedural {
+namespace {
+
+using testing::bits;
+using testing::describe;
+
+std::vector<NoiseSpec> representative_specs() {
+  std::vector<NoiseSpec> specs;
+  for (const BasisParams& basis : testing::all_bases()) {
+    if (basis.kind == Basis::cellular && basis.feature == CellFeature::f2) continue;
+    NoiseSpec spec;
+    spec.basis = basis;
+    spec.fractal.octaves = 3.3;
+    specs.push_back(spec);
+  }
+  NoiseSpec warped;
+  warped.fractal.kind = Fractal::ridged;
+  warped.warp.amplitude = 0.5;
+  specs.push_back(warped);
+  NoiseSpec turbulent;
+  turbulent.fractal.kind = Fractal::turbulence;
+  turbulent.basis.period = {4, 4, 4, 0};
+  specs.push_back(turbulent);
+  return specs;
+}
+
+testing::Points test_points() {
+  auto points = testing::random_points(203, -20, 20, 5);
+  points.footprint.resize(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    points.footprint[i] = 0.002f * static_cast<float>(i % 50);
+  return points;
+}
+
+TEST(NoiseDeterminism, SinglePointEqualsBatch) {
+  const auto points = test_points();
+  for (const NoiseSpec& spec : representative_specs()) {
+    const auto r = testing::run_batch(spec, points.batch(), true);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const glm::dvec4 p(points.axis[0][i], points.axis[1][i], points.axis[2][i],
+                         points.axis[3][i]);
+      const NoiseSample s = evaluate(spec, p, points.footprint[i]);
+      ASSERT_EQ(bits(s.value), bits(r.value[i])) << describe(spec.basis) << " point " << i;
+      for (int a = 0; a < spec.basis.dimensions; ++a) {
+        ASSERT_EQ(bits(s.gradient[a]), bits(r.gradient[a][i])) << describe(spec.basis);
+      }
+    }
+  }
+}
+
+TEST(NoiseDeterminism, ValueOnlyEqualsValueOfValueAndGradient) {
+  const auto points = test_points();
+  for (const NoiseSpec& spec : representative_specs()) {
+    const auto with = testing::run_batch(spec, points.batch(), true);
+    const auto without = testing::run_batch(spec, points.batch(), false);
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      ASSERT_EQ(bits(with.value[i]), bits(without.value[i])) << describe(spec.basis);
+    }
+  }
+}
+
+TEST(NoiseDeterminism, BatchSplitDoesNotMatter) {
+  const auto points = test_points();
+  for (const NoiseSpec& spec : representative_specs()) {
+    const auto whole = testing::run_batch(spec, points.batch(), true);
+    for (std::size_t cut : {1u, 7u, 16u, 33u}) {
+      const auto head = testing::run_batch(spec, points.batch(0, cut), true);
+      const auto tail = testing::run_batch(spec, points.batch(cut), true);
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const auto& part = i < cut ? head : tail;
+        const std::size_t j = i < cut ? i : i - cut;
+        ASSERT_EQ(bits(whole.value[i]), bits(part.value[j]))
+            << describe(spec.basis) << " cut " << cut;
+        ASSERT_EQ(bits(whole.gradient[0][i]), bits(part.gradient[0][j])) << describe(spec.basis);
+      }
+    }
+  }
+}
+
+TEST(NoiseDeterminism, NullFootprintEqualsZeroFootprint) {
+  auto points = test_points();
+  std::fill(points.footprint.begin(), points.footprint.end(), 0.0f);
+  NoiseSpec spec;
+  spec.fractal.octaves = 6.5;
+  const auto zero = testing::run_batch(spec, points.batch(), true);
+  points.footprint.clear();
+  const auto null = testing::run_batch(spec, points.batch(), true);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    ASSERT_EQ(bits(zero.value[i]), bits(null.value[i]));
+    ASSERT_EQ(bits(zero.gradient[1][i]), bits(null.gradient[1][i]));
+  }
+}
+
+TEST(NoiseDeterminism, EveryHighwayTargetGivesTheSameBits) {
+  const auto points = test_points();
+  const auto targets = hwy::SupportedAndGeneratedTargets();
+  ASSERT_FALSE(targets.empty());
+  const auto specs = representative_specs();
+  std::vector<testing::BatchResult> reference;
+  for (const NoiseSpec& spec : specs)
+    reference.push_back(testing::run_batch(spec, points.batch(), true));
+  for (const std::int64_t target : targets) {
+    hwy::SetSupportedTargetsForTest(target);
+    EXPECT_EQ(active_simd_target(), hwy::TargetName(target));
+    for (std::size_t s = 0; s < specs.size(); ++s) {
+      const auto r = testing::run_batch(specs[s], points.batch(), true);
+      const NoiseSample single = evaluate(
+          specs[s],
+          glm::dvec4(points.axis[0][5], points.axis[1][5], points.axis[2][5], points.axis[3][5]),
+          points.footprint[5]);
+      EXPECT_EQ(bits(single.value), bits(reference[s].value[5])) << hwy::TargetName(target);
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        ASSERT_EQ(bits(r.value[i]), bits(reference[s].value[i]))
+            << hwy::TargetName(target) << " " << describe(specs[s].basis) << " point " << i;
+        for (int a = 0; a < specs[s].basis.dimensions; ++a) {
+          ASSERT_EQ(bits(r.gradient[a][i]), bits(reference[s].gradient[a][i]))
+              << hwy::TargetName(target) << " " << describe(specs[s].basis);
+        }
+      }
+    }
+  }
+  hwy::SetSupportedTargetsForTest(0);
+}
+
+TEST(NoiseDeterminism, GoldenHashOfAnFbmGrid) {
+  // Pinned: any change to hashing, gradients, fades or the fractal sum changes this. If the
+  // change is intended, update the constant (and say so: saved textures change).
+  NoiseSpec spec;
+  spec.basis.seed = 2024;
+  spec.fractal.octaves = 5;
+  std::vector<float> values;
+  for (int j = 0; j < 32; ++j) {
+    for (int i = 0; i < 32; ++i) {
+      values.push_back(evaluate(spec, glm::dvec4(i * 0.173 - 2.0, j * 0.219 + 5.0, 0.37, 0)).value);
+    }
+  }
+  EXPECT_EQ(testing::fnv1a(values), 0x0ull) << std::hex << testing::fnv1a(values);
+}
+
+TEST(NoiseDeterminism, SeedsAndOctavesDecorrelate) {
+  NoiseSpec a;
+  NoiseSpec b;
+  b.basis.seed = 1;
+  const glm::dvec4 p(0.3, 0.4, 0.5, 0);
+  EXPECT_NE(evaluate(a, p).value, evaluate(b, p).value);
+  NoiseSpec high = a;
+  high.basis.seed = 1ull << 40;  // seeds differing only in the high word differ too
+  EXPECT_NE(evaluate(a, p).value, evaluate(high, p).value);
+}
+
+}  // namespace
+}  // namespace texgen::procedural

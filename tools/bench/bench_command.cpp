@@ -1,0 +1,16 @@
+// `texgen bench ...`: the benchmark subcommand group. Each benchmark registers itself here.
+
+#include <CLI/CLI.hpp>
+
+#include "bench_noise_command.hpp"
+#include "global_options.hpp"
+
+namespace texgen::cli {
+
+void register_bench(CLI::App& app, const GlobalOptions& global) {
+  CLI::App* bench = app.add_subcommand("bench", "Benchmarks: speed, and speed against accuracy");
+  bench->require_subcommand(1);
+  register_bench_noise(*bench, global);
+}
+
+}  // namespace texgen::cli

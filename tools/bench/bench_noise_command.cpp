@@ -1,0 +1,89 @@
+// `texgen bench noise`: measures noise throughput (batch, 2 threads, gradient cost, single
+// point, libnoise peer) and optionally the speed-vs-accuracy chart, in one run.
+
+#include "bench_noise_command.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <thread>
+
+#include "accuracy_chart.hpp"
+#include "atomic_write.hpp"
+#include "noise_bench_report.hpp"
+#include "noise_throughput.hpp"
+#include "svg_plot.hpp"
+#include "texgen/core/progress.hpp"
+#include "texgen/procedural/noise.hpp"
+#include "texture_grid.hpp"
+
+namespace texgen::cli {
+namespace {
+
+struct BenchNoiseOptions {
+  std::string json_path;   ///< "" = no JSON
+  std::string chart_path;  ///< "" = no chart
+  std::size_t points = std::size_t{1} << 20;
+  int repeats = 7;
+  int chart_size = 256;
+};
+
+void run_bench_noise(const BenchNoiseOptions& options, const GlobalOptions& global) {
+  using namespace texgen::bench;
+  const bool with_chart = !options.chart_path.empty();
+  if (with_chart) require_writable_destination(options.chart_path);
+  if (!options.json_path.empty()) require_writable_destination(options.json_path);
+  // Progress units: one per timed round of the throughput workloads; with the chart, one
+  // for its reference and one per method.
+  const auto chart_steps = with_chart ? bench::chart_methods().size() + 1 : 0;
+  core::Progress progress("bench noise", static_cast<std::size_t>(options.repeats) + chart_steps,
+                          !global.quiet);
+
+  NoiseBenchResult result;
+  result.points = options.points;
+  result.repeats = options.repeats;
+  result.threads_available = std::thread::hardware_concurrency();
+  result.simd_target = procedural::active_simd_target();
+
+  const ThroughputSetup setup{options.repeats, 4096};
+  const TextureGrid grid = make_texture_grid(options.points);
+  result.throughput =
+      measure_throughput(fbm4_spec(), grid, setup, [&progress] { progress.advance(1); });
+
+  if (with_chart) {
+    result.chart_scene.size = options.chart_size;
+    result.chart_scene.repeats = options.repeats;
+    result.chart = run_accuracy_chart(result.chart_scene, progress);
+  }
+
+  std::cout << format_table(result) << std::flush;
+  if (with_chart) write_file_atomically(options.chart_path, render_svg(chart_plot(result)));
+  if (!options.json_path.empty()) {
+    write_file_atomically(options.json_path, to_json(result).dump(2) + "\n");
+  }
+}
+
+}  // namespace
+
+void register_bench_noise(CLI::App& bench, const GlobalOptions& global) {
+  auto options = std::make_shared<BenchNoiseOptions>();
+  CLI::App* noise = bench.add_subcommand(
+      "noise",
+      "Noise throughput (batch 1/2 threads, gradient cost, single point) against libnoise; "
+      "with --chart, speed against accuracy of point sampling, supersampling, band-limiting");
+  noise->add_option("--json", options->json_path, "Write every figure as JSON to this file");
+  noise->add_option("--chart", options->chart_path,
+                    "Render the speed-vs-accuracy chart to this SVG file");
+  noise->add_option("--points", options->points, "Points per throughput measurement")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 26))
+      ->capture_default_str();
+  noise->add_option("--repeats", options->repeats, "Timed runs per measurement (median)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  noise->add_option("--chart-size", options->chart_size, "Chart image edge, pixels")
+      ->check(CLI::Range(8, 4096))
+      ->capture_default_str();
+  noise->callback([options, &global] { run_bench_noise(*options, global); });
+}
+
+}  // namespace texgen::cli

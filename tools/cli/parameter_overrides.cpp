@@ -1,0 +1,36 @@
+// `--set key=value`: JSON when the value parses as JSON, a plain string otherwise.
+
+#include "parameter_overrides.hpp"
+
+#include "texgen/core/error.hpp"
+
+namespace texgen::cli {
+
+nlohmann::json parse_assignments(const std::vector<std::string>& assignments) {
+  nlohmann::json result = nlohmann::json::object();
+  for (const std::string& assignment : assignments) {
+    const std::size_t equals = assignment.find('=');
+    if (equals == std::string::npos || equals == 0 || equals + 1 == assignment.size()) {
+      throw core::Error("--set " + assignment,
+                        "expected key=value with a non-empty key and value, e.g. --set "
+                        "octaves=6; texgen solid --list shows the keys");
+    }
+    const std::string key = assignment.substr(0, equals);
+    const std::string text = assignment.substr(equals + 1);
+    nlohmann::json value = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+    result[key] = value.is_discarded() ? nlohmann::json(text) : std::move(value);
+  }
+  return result;
+}
+
+nlohmann::json apply_overrides(nlohmann::json base, const nlohmann::json& overrides) {
+  if (!base.is_object()) {
+    base = nlohmann::json::object();
+  }
+  for (const auto& [key, value] : overrides.items()) {
+    base[key] = value;
+  }
+  return base;
+}
+
+}  // namespace texgen::cli

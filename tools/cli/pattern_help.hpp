@@ -1,0 +1,24 @@
+#pragma once
+/// \file
+/// Help text for the solid patterns, generated from procedural::solid_patterns().
+
+#include <string>
+
+#include "texgen/procedural/solid.hpp"
+
+namespace texgen::cli {
+
+/// The pattern named `name`, or null.
+const procedural::PatternInfo* find_pattern(const std::string& name);
+
+/// One line per pattern: "  marble    veined marble: ...".
+std::string pattern_summary();
+
+/// A pattern's description and, for each parameter, its kind, range, unit, default and
+/// description.
+std::string pattern_details(const procedural::PatternInfo& pattern);
+
+/// pattern_details() of every pattern, then the shipped preset names.
+std::string all_pattern_details();
+
+}  // namespace texgen::cli

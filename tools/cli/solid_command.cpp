@@ -1,0 +1,246 @@
+// `texgen solid <pattern>`: a solid texture (marble, granite, wood, ...) baked over a 2D
+// tile and written as a texture set.
+
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <tbb/task_arena.h>
+
+#include "global_options.hpp"
+#include "parameter_overrides.hpp"
+#include "pattern_help.hpp"
+#include "region_option.hpp"
+#include "texgen/core/error.hpp"
+#include "texgen/core/progress.hpp"
+#include "texgen/core/texture_set.hpp"
+#include "texgen/core/tile_domain.hpp"
+#include "texgen/procedural/solid.hpp"
+
+namespace texgen::cli {
+
+namespace {
+
+constexpr int kMaxSize = 32768;
+
+/// What the command line asked for, as parsed by CLI11.
+struct SolidRequest {
+  std::string pattern;
+  int size = 1024;
+  bool tileable = false;
+  double tile_period = 0.0;
+  std::string seed;  ///< decimal 0..2^64-1, empty = from the preset or 0
+  std::string preset;
+  std::vector<std::string> assignments;
+  std::string region;
+  double extent = 1.0;
+  std::string output;
+  std::string name;
+  bool list = false;
+  const CLI::Option* tile_period_option = nullptr;
+};
+
+/// `value` as %g ("0", "1.5", "nan") for messages.
+std::string number_text(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
+}
+
+/// The pattern from the command line and/or the preset; they must agree when both are given.
+std::string resolve_pattern(const SolidRequest& request,
+                            const std::optional<procedural::SolidPreset>& preset) {
+  if (preset && !request.pattern.empty() && preset->pattern != request.pattern) {
+    throw core::Error("--preset " + request.preset, "is for pattern '" + preset->pattern +
+                                                        "' but the command asks for '" +
+                                                        request.pattern + "'; drop one of them");
+  }
+  if (!request.pattern.empty()) {
+    return request.pattern;
+  }
+  if (preset) {
+    return preset->pattern;
+  }
+  std::string valid;
+  for (const procedural::PatternInfo& pattern : procedural::solid_patterns()) {
+    valid += (valid.empty() ? "" : ", ") + pattern.name;
+  }
+  throw core::Error("texgen solid", "no pattern given; name one of " + valid +
+                                        " (or give --preset); see texgen solid --list");
+}
+
+/// The tile period in object units: --tile-period, else the extent with --tileable, else 0.
+double resolve_tile_period(const SolidRequest& request) {
+  if (request.tile_period_option->count() > 0) {
+    if (!std::isfinite(request.tile_period) || request.tile_period <= 0.0) {
+      throw core::Error("--tile-period " + number_text(request.tile_period),
+                        "must be a finite period > 0 in object units");
+    }
+    return request.tile_period;
+  }
+  return request.tileable ? request.extent : 0.0;
+}
+
+/// True when the image wraps: the extent is a whole number of periods.
+bool image_wraps(double extent, double period) {
+  if (period <= 0.0) {
+    return false;
+  }
+  const double periods = extent / period;
+  return std::round(periods) >= 1.0 && std::abs(periods - std::round(periods)) <= 1e-9 * periods;
+}
+
+/// --seed S, or the preset's seed, or 0.
+std::uint64_t resolve_seed(const SolidRequest& request,
+                           const std::optional<procedural::SolidPreset>& preset) {
+  if (request.seed.empty()) {
+    return preset ? preset->seed.value_or(0) : 0;
+  }
+  std::uint64_t seed = 0;
+  const char* const end = request.seed.data() + request.seed.size();
+  const auto [next, error] = std::from_chars(request.seed.data(), end, seed);
+  if (error != std::errc() || next != end) {
+    throw core::Error("--seed " + request.seed, "must be a whole number from 0 to 2^64-1");
+  }
+  return seed;
+}
+
+double milliseconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+void run_solid(const SolidRequest& request, const GlobalOptions& global) {
+  if (request.list) {
+    const procedural::PatternInfo* pattern = find_pattern(request.pattern);
+    std::cout << (pattern != nullptr ? pattern_details(*pattern) : all_pattern_details());
+    return;
+  }
+  // Everything is checked before any work or output.
+  if (request.output.empty()) {
+    throw core::Error("texgen solid", "no output folder; give -o DIR");
+  }
+  if (!std::isfinite(request.extent) || request.extent <= 0.0) {
+    throw core::Error("--extent " + number_text(request.extent),
+                      "must be a finite tile edge > 0 in object units");
+  }
+  std::optional<procedural::SolidPreset> preset;
+  if (!request.preset.empty()) {
+    preset = procedural::load_solid_preset(request.preset);
+  }
+  const std::string pattern = resolve_pattern(request, preset);
+  const std::string name = request.name.empty() ? pattern : request.name;
+  core::check_texture_set_name(name);
+
+  core::TileDomain domain;
+  domain.size = request.size;
+  domain.extent = request.extent;
+  if (!request.region.empty()) {
+    domain.region = parse_region(request.region);
+    check_region_inside(domain.region, request.size);
+  } else {
+    domain.region = core::PixelRegion{0, 0, request.size, request.size};
+  }
+
+  procedural::SolidOptions options;
+  options.seed = resolve_seed(request, preset);
+  options.tile_period = resolve_tile_period(request);
+  const nlohmann::json parameters =
+      apply_overrides(preset ? preset->parameters : nlohmann::json::object(),
+                      parse_assignments(request.assignments));
+
+  const auto setup_start = std::chrono::steady_clock::now();
+  const std::unique_ptr<core::Field> field = procedural::make_solid(pattern, parameters, options);
+  const double setup_ms = milliseconds_since(setup_start);
+  core::prepare_output_folder(request.output);
+
+  core::Progress progress("texgen solid " + pattern, static_cast<std::size_t>(domain.region.height),
+                          !global.quiet);
+  core::TextureSet set = core::bake_tile(*field, domain, global.threads, progress);
+  set.name = name;
+  nlohmann::json& manifest = set.manifest;
+  manifest["version"] = TEXGEN_VERSION;
+  manifest["seed"] = options.seed;
+  manifest["tileable"] = image_wraps(domain.extent, options.tile_period);
+  manifest["tile_period"] = options.tile_period;
+  manifest["timings_ms"]["setup"] = setup_ms;
+  manifest["command_line"] = global.command_line;
+  if (preset) {
+    manifest["preset"] = request.preset;
+  }
+  // The writer's parallelism stays within --threads too.
+  tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
+  arena.execute([&] { core::write_texture_set(set, request.output); });
+}
+
+}  // namespace
+
+void register_solid(CLI::App& app, const GlobalOptions& global) {
+  auto request = std::make_shared<SolidRequest>();
+  CLI::App* solid = app.add_subcommand(
+      "solid", "Solid texture (marble, granite, wood, cells, clouds) as a texture set");
+  solid
+      ->add_option("pattern", request->pattern,
+                   "Pattern name (see the list below); may come from --preset instead")
+      ->type_name("PATTERN");
+  solid
+      ->add_option("-o,--output", request->output,
+                   "Output folder for <name>_basecolor.png, _height.png, _normal.png, "
+                   "_displacement.exr and <name>.json; created if missing (required)")
+      ->type_name("DIR");
+  solid->add_option("--name", request->name, "File name prefix (default: the pattern name)")
+      ->type_name("NAME");
+  solid->add_option("--size", request->size, "Image edge in pixels, 1..32768")
+      ->type_name("N")
+      ->check(CLI::Range(1, kMaxSize))
+      ->capture_default_str();
+  solid->add_option("--extent", request->extent, "Tile edge in object units (> 0)")
+      ->type_name("E")
+      ->capture_default_str();
+  solid->add_flag("--tileable", request->tileable,
+                  "Make the tile wrap seamlessly (period = the extent)");
+  request->tile_period_option =
+      solid
+          ->add_option("--tile-period", request->tile_period,
+                       "Exact period in x and y in object units, e.g. extent/4 for 4x4 "
+                       "repeats (implies tiling; default: the extent with --tileable)")
+          ->type_name("P");
+  solid->add_option("--seed", request->seed, "Noise seed, 0..2^64-1 (default: preset or 0)")
+      ->type_name("S");
+  solid
+      ->add_option("--preset", request->preset,
+                   "Preset: a JSON file {\"pattern\", \"seed\", \"parameters\"} or a shipped "
+                   "preset name (see --list)")
+      ->type_name("FILE|NAME");
+  solid
+      ->add_option("--set", request->assignments,
+                   "Override a parameter, key=value (value as JSON, else as text); repeatable")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  solid
+      ->add_option("--region", request->region,
+                   "Render only x,y,width,height (pixels, origin top-left) of the full image; "
+                   "equals that crop of the full image bit for bit")
+      ->type_name("X,Y,W,H");
+  solid->add_flag("--list", request->list,
+                  "Print every pattern's parameters (name, kind, range, unit, default) and the "
+                  "shipped presets, or only those of the pattern given, and exit");
+  solid->footer([request] {
+    if (const procedural::PatternInfo* pattern = find_pattern(request->pattern)) {
+      return "\n" + pattern_details(*pattern);
+    }
+    return "\nPatterns:\n" + pattern_summary() +
+           "\nRun `texgen solid <pattern> --help` for a pattern's parameters, or "
+           "`texgen solid --list` for all of them.\n";
+  });
+  solid->callback([request, &global] { run_solid(*request, global); });
+}
+
+}  // namespace texgen::cli
