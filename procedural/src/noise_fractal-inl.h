@@ -76,12 +76,15 @@ HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& 
       dscale = hn::Xor(hn::Mul(hn::Set(df, -2.0f), ridge), hn::And(n, sign_bit));
     }
     const auto contribution = hn::Mul(amplitude, hn::Sub(term, mean));
-    sum = hn::IfThenElse(active, hn::Add(sum, contribution), sum);
+    // Without a footprint every lane is active: skip the selects (same bits).
+    sum = band_limited ? hn::IfThenElse(active, hn::Add(sum, contribution), sum)
+                       : hn::Add(sum, contribution);
     if constexpr (kGrad) {
       const auto factor = hn::Mul(hn::Mul(amplitude, hn::Set(df, octave.frequency_f)), dscale);
       TEXGEN_NOISE_UNROLL
       for (int a = 0; a < kDims; ++a) {
-        gsum[a] = hn::IfThenElse(active, hn::Add(gsum[a], hn::Mul(factor, dn[a])), gsum[a]);
+        const auto added = hn::Add(gsum[a], hn::Mul(factor, dn[a]));
+        gsum[a] = band_limited ? hn::IfThenElse(active, added, gsum[a]) : added;
       }
     }
   }

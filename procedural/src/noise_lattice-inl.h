@@ -78,8 +78,8 @@ HWY_INLINE AxisCell<DF> SplitAxis(DF df, VD<DF> q_lo, VD<DF> q_hi, int axis, dou
     cell.k0 = KeyOf(df, low, high, prime_low, prime_high, base);
     // key(X + 1) = key(X) + P_low, + P_high when the low word carries into the high word.
     const auto carry = hn::Eq(low, hn::Set(du, 0xFFFFFFFFu));
-    cell.k1 = hn::Add(hn::Add(cell.k0, hn::Set(du, prime_low)),
-                      hn::IfThenElseZero(carry, hn::Set(du, prime_high)));
+    cell.k1 = hn::Add(cell.k0, hn::IfThenElse(carry, hn::Set(du, prime_low + prime_high),
+                                              hn::Set(du, prime_low)));
     return cell;
   }
   const auto w_lo = WrapIndex(df, f_lo, period, inv_period);

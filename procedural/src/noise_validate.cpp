@@ -1,5 +1,6 @@
 // validate(): every parameter of a NoiseSpec checked against its documented range.
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -13,6 +14,7 @@ namespace {
 constexpr double kMaxOctaves = 24.0;
 constexpr double kMaxLatticeCoordinate = 4503599627370496.0 / 2.0;  // 2^51
 constexpr std::int32_t kMaxPeriod = 1 << 30;
+constexpr double kMaxFrequency = 1e30;
 
 [[noreturn]] void reject(const std::string& parameter, double value, const std::string& range) {
   std::ostringstream message;
@@ -98,6 +100,17 @@ void validate_warp(const NoiseSpec& spec, bool periodic) {
   }
 }
 
+/// The top octave's frequency must stay representable as a float (the kernels scale
+/// gradients and footprints by it).
+void validate_top_frequency(const std::string& parameter, double frequency, double octaves,
+                            double lacunarity) {
+  const double top = frequency * std::pow(lacunarity, std::max(std::ceil(octaves), 1.0) - 1.0);
+  if (!(top <= kMaxFrequency)) {
+    reject(parameter, frequency,
+           "frequency * lacunarity^(octaves - 1) must stay below 1e30 cycles per unit");
+  }
+}
+
 /// The highest lattice coordinate of a periodic noise must stay exact in a double.
 void validate_period_range(const NoiseSpec& spec) {
   const double octaves = std::max(std::ceil(spec.fractal.octaves), 1.0);
@@ -129,6 +142,12 @@ void validate(const NoiseSpec& spec) {
   }
   validate_fractal(spec.fractal, periodic);
   validate_warp(spec, periodic);
+  validate_top_frequency("fractal.frequency", spec.fractal.frequency, spec.fractal.octaves,
+                         spec.fractal.lacunarity);
+  if (spec.warp.amplitude > 0.0) {
+    validate_top_frequency("warp.frequency", spec.warp.frequency, spec.warp.octaves,
+                           spec.fractal.lacunarity);
+  }
   validate_period_range(spec);
 }
 

@@ -11,7 +11,7 @@ namespace texgen::procedural::solid_impl {
 glm::vec3 WarpJacobian::pull_back(std::size_t i, const glm::vec3& g) const {
   glm::dvec3 result(g);
   for (int r = 0; r < 3; ++r) {
-    result += 0.0 * amplitude * static_cast<double>(g[r]) *
+    result += amplitude * static_cast<double>(g[r]) *
               glm::dvec3(component[static_cast<std::size_t>(r)].gradient(i));
   }
   return glm::vec3(result);

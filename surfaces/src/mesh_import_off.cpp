@@ -18,6 +18,7 @@ class OffParser {
       : path_(path), text_(text), lines_(text) {}
 
   RawMesh parse() {
+    if (!has_content(text_)) fail(path_, "the file is empty (no OFF header)");
     Tokens header = next_content_line("the OFF header");
     const std::string_view keyword = *header.next();
     parse_keyword(keyword);
@@ -77,6 +78,14 @@ class OffParser {
     fail(path_, "line " + std::to_string(lines_.line_number()) + ": " + why);
   }
 
+  static bool has_content(std::string_view text) {
+    LineReader lines(text);
+    while (const auto line = lines.next()) {
+      if (Tokens(line->substr(0, line->find('#'))).remaining() > 0) return true;
+    }
+    return false;
+  }
+
   // The next line with content (comments stripped), or a "truncated" error naming `what`.
   Tokens next_content_line(const std::string& what) {
     while (const auto line = lines_.next()) {
@@ -87,7 +96,6 @@ class OffParser {
       Tokens tokens(content);
       if (tokens.remaining() > 0) return tokens;
     }
-    if (what == "the OFF header") fail(path_, "the file is empty");
     fail(path_, "truncated: the file ends before " + what + " (the header promises " +
                     std::to_string(n_vertices_) + " vertices and " + std::to_string(n_faces_) +
                     " faces)");

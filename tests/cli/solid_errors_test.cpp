@@ -61,6 +61,7 @@ TEST(CliSolidErrors, UnknownPatternIsRefusedListingTheValidOnes) {
   EXPECT_NE(line.find("marbel"), std::string::npos) << line;
   EXPECT_NE(line.find("marble"), std::string::npos) << line;
   EXPECT_NE(line.find("granite"), std::string::npos) << line;
+  expect_refused(sandbox, "solid marbel --list");
 }
 
 TEST(CliSolidErrors, UnknownParameterIsRefusedListingTheValidOnes) {

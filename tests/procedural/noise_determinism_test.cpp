@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
+
 #include "hwy/targets.h"
 #include "noise_test_support.h"
 
@@ -144,10 +146,33 @@ TEST(NoiseDeterminism, GoldenHashOfAnFbmGrid) {
       values.push_back(evaluate(spec, glm::dvec4(i * 0.173 - 2.0, j * 0.219 + 5.0, 0.37, 0)).value);
     }
   }
-  EXPECT_EQ(testing::fnv1a(values), 0x0ull) << std::hex << testing::fnv1a(values);
+  EXPECT_EQ(testing::fnv1a(values), 0xf25697ad87220da9ull) << std::hex << testing::fnv1a(values);
 }
 
-TEST(NoiseDeterminism, SeedsAndOctavesDecorrelate) {
+TEST(NoiseDeterminism, ConcurrentCallsGiveTheSameBits) {
+  const auto points = test_points();
+  NoiseSpec spec;
+  spec.warp.amplitude = 0.4;
+  const auto reference = testing::run_batch(spec, points.batch(), true);
+  std::vector<testing::BatchResult> results(4);
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < results.size(); ++t) {
+    threads.emplace_back([&, t] {
+      for (int repeat = 0; repeat < 20; ++repeat) {
+        results[t] = testing::run_batch(spec, points.batch(), true);
+      }
+    });
+  }
+  for (auto& thread : threads) thread.join();
+  for (const auto& r : results) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      ASSERT_EQ(bits(r.value[i]), bits(reference.value[i]));
+      ASSERT_EQ(bits(r.gradient[0][i]), bits(reference.gradient[0][i]));
+    }
+  }
+}
+
+TEST(NoiseDeterminism, SeedsDecorrelate) {
   NoiseSpec a;
   NoiseSpec b;
   b.basis.seed = 1;

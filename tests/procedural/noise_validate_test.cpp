@@ -48,6 +48,13 @@ TEST(NoiseValidate, EveryBadParameterThrowsNamingParameterAndRange) {
       {"frequency inf",
        [](NoiseSpec& s) { s.fractal.frequency = std::numeric_limits<double>::infinity(); },
        "fractal.frequency", "> 0"},
+      {"top octave frequency overflowing a float",
+       [](NoiseSpec& s) {
+         s.fractal.frequency = 1e20;
+         s.fractal.octaves = 24;
+         s.fractal.lacunarity = 16;
+       },
+       "fractal.frequency", "below 1e30"},
       {"ridge offset 3", [](NoiseSpec& s) { s.fractal.ridge_offset = 3; }, "fractal.ridge_offset",
        "0..2"},
       {"negative period", [](NoiseSpec& s) { s.basis.period[0] = -4; }, "basis.period[0]",

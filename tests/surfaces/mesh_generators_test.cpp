@@ -97,7 +97,9 @@ TEST(MeshGenerators, SphereWithHoleHasOneBoundaryLoop) {
 
 TEST(MeshGenerators, NonManifoldFanHasOneEdgeWithThreeFaces) {
   const RawMesh raw = make_nonmanifold_fan(3);
-  const MeshInfo info = inspect(raw);
+  ::testing::internal::CaptureStderr();
+  const MeshInfo info = inspect(raw);  // builds the TriMesh too
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << "OpenMesh's complaints leaked";
   EXPECT_EQ(info.vertices, 5u);
   EXPECT_EQ(info.faces, 3u);
   EXPECT_EQ(info.non_manifold_edges, 1u);

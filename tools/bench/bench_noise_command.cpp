@@ -3,7 +3,6 @@
 
 #include "bench_noise_command.hpp"
 
-#include <cstdio>
 #include <iostream>
 #include <string>
 #include <thread>

@@ -33,6 +33,11 @@ std::string point(const glm::dvec3& p) {
   return "(" + number(p.x) + ", " + number(p.y) + ", " + number(p.z) + ")";
 }
 
+// "1 loop", "2 loops".
+std::string count(std::size_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 std::string genus_text(const std::optional<long>& genus) {
   return genus ? std::to_string(*genus) : "undefined (non-manifold or non-orientable part)";
 }
@@ -54,11 +59,11 @@ Rows describe(const surfaces::MeshInfo& info) {
   add("edges", std::to_string(info.edges));
   add("components", std::to_string(info.components));
   add("boundary", info.closed() ? "closed"
-                                : std::to_string(info.boundary_loops) + " loops, " +
-                                      std::to_string(info.boundary_edges) + " edges");
+                                : count(info.boundary_loops, "loop") + ", " +
+                                      count(info.boundary_edges, "edge"));
   add("euler characteristic", std::to_string(info.euler_characteristic));
   add("genus", genus_text(info.genus));
-  add("uvs", info.has_uvs ? "yes, " + std::to_string(info.uv_seam_edges) + " seam edges" : "no");
+  add("uvs", info.has_uvs ? "yes, " + count(info.uv_seam_edges, "seam edge") : "no");
   add("bounding box", point(info.bbox_min) + " to " + point(info.bbox_max) + ", diagonal " +
                           number(info.bbox_diagonal()));
   add("non-manifold edges", std::to_string(info.non_manifold_edges));
@@ -75,8 +80,8 @@ Rows describe(const surfaces::MeshInfo& info) {
     for (std::size_t i = 0; i < info.component_details.size() && i < kListed; ++i) {
       const surfaces::ComponentInfo& c = info.component_details[i];
       add("component " + std::to_string(i + 1),
-          std::to_string(c.vertices) + " vertices, " + std::to_string(c.faces) + " faces, " +
-              std::to_string(c.boundary_loops) + " boundary loops, genus " +
+          std::to_string(c.vertices) + " vertices, " + count(c.faces, "face") + ", " +
+              count(c.boundary_loops, "boundary loop") + ", genus " +
               (c.genus ? std::to_string(*c.genus) : "undefined"));
     }
     if (info.components > kListed) {

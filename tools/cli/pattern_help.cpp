@@ -65,6 +65,14 @@ const procedural::PatternInfo* find_pattern(const std::string& name) {
   return nullptr;
 }
 
+std::string pattern_names() {
+  std::string names;
+  for (const procedural::PatternInfo& pattern : procedural::solid_patterns()) {
+    names += (names.empty() ? "" : ", ") + pattern.name;
+  }
+  return names;
+}
+
 std::string pattern_summary() {
   std::size_t width = 0;
   for (const procedural::PatternInfo& pattern : procedural::solid_patterns()) {

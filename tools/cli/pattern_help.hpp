@@ -11,6 +11,9 @@ namespace texgen::cli {
 /// The pattern named `name`, or null.
 const procedural::PatternInfo* find_pattern(const std::string& name);
 
+/// "marble, granite, ...": every pattern name, in order.
+std::string pattern_names();
+
 /// One line per pattern: "  marble    veined marble: ...".
 std::string pattern_summary();
 

@@ -15,6 +15,7 @@
 #include <tbb/task_arena.h>
 
 #include "global_options.hpp"
+#include "output_folder.hpp"
 #include "parameter_overrides.hpp"
 #include "pattern_help.hpp"
 #include "region_option.hpp"
@@ -68,11 +69,7 @@ std::string resolve_pattern(const SolidRequest& request,
   if (preset) {
     return preset->pattern;
   }
-  std::string valid;
-  for (const procedural::PatternInfo& pattern : procedural::solid_patterns()) {
-    valid += (valid.empty() ? "" : ", ") + pattern.name;
-  }
-  throw core::Error("texgen solid", "no pattern given; name one of " + valid +
+  throw core::Error("texgen solid", "no pattern given; name one of " + pattern_names() +
                                         " (or give --preset); see texgen solid --list");
 }
 
@@ -119,8 +116,16 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
 
 void run_solid(const SolidRequest& request, const GlobalOptions& global) {
   if (request.list) {
+    if (request.pattern.empty()) {
+      std::cout << all_pattern_details();
+      return;
+    }
     const procedural::PatternInfo* pattern = find_pattern(request.pattern);
-    std::cout << (pattern != nullptr ? pattern_details(*pattern) : all_pattern_details());
+    if (pattern == nullptr) {
+      throw core::Error("solid pattern \"" + request.pattern + "\"",
+                        "unknown; valid patterns: " + pattern_names());
+    }
+    std::cout << pattern_details(*pattern);
     return;
   }
   // Everything is checked before any work or output.
@@ -159,7 +164,7 @@ void run_solid(const SolidRequest& request, const GlobalOptions& global) {
   const auto setup_start = std::chrono::steady_clock::now();
   const std::unique_ptr<core::Field> field = procedural::make_solid(pattern, parameters, options);
   const double setup_ms = milliseconds_since(setup_start);
-  core::prepare_output_folder(request.output);
+  OutputFolder output(request.output);
 
   core::Progress progress("texgen solid " + pattern, static_cast<std::size_t>(domain.region.height),
                           !global.quiet);
@@ -178,6 +183,7 @@ void run_solid(const SolidRequest& request, const GlobalOptions& global) {
   // The writer's parallelism stays within --threads too.
   tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
   arena.execute([&] { core::write_texture_set(set, request.output); });
+  output.keep();
 }
 
 }  // namespace

@@ -46,11 +46,14 @@ struct SolidOptions {
   std::uint64_t seed = 0;  ///< noise seed, any 64-bit value; default 0
   /// > 0: the texture is exactly periodic in x and y with this period (object units), so
   /// a tile of that extent wraps seamlessly. 0 = aperiodic. Default 0.
-  /// To be periodic, every noise frequency (and marble's vein frequency along x and y) is
-  /// rounded to the nearest non-zero whole number of cycles per period, and lacunarities to
-  /// the nearest integer >= 2; parameters() then records the effective values and, under
-  /// "tiling_adjustments", what was requested. Wood and marble need further conditions, see
-  /// their parameter docs (solid_patterns()).
+  /// To be periodic, every noise frequency is rounded to the nearest non-zero whole number
+  /// of cycles per period and lacunarities to the nearest integer >= 2; marble's vein wave
+  /// vector (vein_frequency * direction) gets whole cycles along x and y (possibly 0); wood
+  /// measures its distance to the axis with periodic chords (the axis must then be along
+  /// x, y or z) and rounds its grain stretch. parameters() records the effective values and,
+  /// under "tiling_adjustments", what was requested. x and y are wrapped into [0, period)
+  /// before evaluation, so p and p + k * period give the same bits whenever p + k * period
+  /// is itself exact in double precision.
   double tile_period = 0.0;
 };
 
