@@ -3,6 +3,7 @@
 
 #include "noise_targets.h"  // must precede hwy includes
 
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -44,26 +45,35 @@ detail::PointKernelFn point_kernel(Basis basis) {
 
 }  // namespace
 
-void evaluate(const NoiseSpec& spec, const PointBatch& points, const SampleBatch& out) {
-  const detail::NoisePlan plan = detail::make_plan(spec);
+Noise::Noise(const NoiseSpec& spec)
+    : spec_(spec), plan_(std::make_shared<const detail::NoisePlan>(detail::make_plan(spec))) {}
+
+void Noise::evaluate(const PointBatch& points, const SampleBatch& out) const {
   if (points.count == 0) return;
   const double* axes[4] = {points.x, points.y, points.z, points.w};
-  for (int a = 0; a < spec.basis.dimensions; ++a) {
+  for (int a = 0; a < spec_.basis.dimensions; ++a) {
     if (!axes[a]) {
       throw std::invalid_argument("noise batch: coordinate array " + std::string(1, "xyzw"[a]) +
                                   " is null (the noise has " +
-                                  std::to_string(spec.basis.dimensions) + " dimensions)");
+                                  std::to_string(spec_.basis.dimensions) + " dimensions)");
     }
   }
-  batch_kernel(spec.basis.kind)(plan, points, out);
+  batch_kernel(spec_.basis.kind)(*plan_, points, out);
+}
+
+NoiseSample Noise::evaluate(const glm::dvec4& position, float footprint) const {
+  const double coordinates[4] = {position.x, position.y, position.z, position.w};
+  NoiseSample sample;
+  point_kernel(spec_.basis.kind)(*plan_, coordinates, footprint, &sample);
+  return sample;
+}
+
+void evaluate(const NoiseSpec& spec, const PointBatch& points, const SampleBatch& out) {
+  Noise(spec).evaluate(points, out);
 }
 
 NoiseSample evaluate(const NoiseSpec& spec, const glm::dvec4& position, float footprint) {
-  const detail::NoisePlan plan = detail::make_plan(spec);
-  const double coordinates[4] = {position.x, position.y, position.z, position.w};
-  NoiseSample sample;
-  point_kernel(spec.basis.kind)(plan, coordinates, footprint, &sample);
-  return sample;
+  return Noise(spec).evaluate(position, footprint);
 }
 
 std::string active_simd_target() {

@@ -14,13 +14,14 @@
 HWY_BEFORE_NAMESPACE();
 namespace texgen::procedural::detail::HWY_NAMESPACE {
 
-/// Weight of an octave of frequency f for filter width w: 1 for f w <= 1/4, 0 for f w >= 1/2,
-/// smoothstep in between. Depends on w only, so gradients stay exact.
+/// Weight of an octave of frequency f for filter width w: 1 for f w <= kBandFadeStart, 0 for
+/// f w >= kBandFadeEnd, smoothstep in between. Depends on w only, so gradients stay exact.
 template <class DF>
 HWY_INLINE VF<DF> BandWeight(DF df, VF<DF> fw) {
-  const auto s =
-      hn::Min(hn::Max(hn::Mul(hn::Sub(fw, hn::Set(df, 0.25f)), hn::Set(df, 4.0f)), hn::Zero(df)),
-              hn::Set(df, 1.0f));
+  const auto s = hn::Min(hn::Max(hn::Mul(hn::Sub(fw, hn::Set(df, kBandFadeStart)),
+                                         hn::Set(df, 1.0f / (kBandFadeEnd - kBandFadeStart))),
+                                 hn::Zero(df)),
+                         hn::Set(df, 1.0f));
   const auto smooth = hn::Mul(hn::Mul(s, s), hn::Sub(hn::Set(df, 3.0f), hn::Add(s, s)));
   return hn::Sub(hn::Set(df, 1.0f), smooth);
 }
@@ -47,7 +48,7 @@ HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& 
     auto active = hn::FirstN(df, hn::Lanes(df));
     if (band_limited) {
       const auto fw = hn::Mul(footprint, hn::Set(df, octave.frequency_f));
-      if (hn::AllTrue(df, hn::Ge(fw, hn::Set(df, 0.5f)))) break;
+      if (hn::AllTrue(df, hn::Ge(fw, hn::Set(df, kBandFadeEnd)))) break;
       const auto weight = BandWeight(df, fw);
       amplitude = hn::Mul(amplitude, weight);
       active = hn::Gt(weight, hn::Zero(df));

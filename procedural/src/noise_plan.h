@@ -23,6 +23,15 @@ inline constexpr std::uint32_t kHashMultiplier = 0x27D4EB2Du;
 /// High word of the bits of (1.5 * 2^52 + F): the kernels get hi32(F) as that word minus this.
 inline constexpr std::uint32_t kMagicHighWord = 0x43380000u;
 
+/// Band limiting: an octave of frequency f under filter width w keeps weight 1 up to
+/// f w = kBandFadeStart and 0 from f w = kBandFadeEnd on (smoothstep between). The fade ends
+/// well past the Nyquist limit (f w = 1/2) because gradient noise keeps most of its energy
+/// below its lattice frequency: a pixel-wide box filter still passes ~80% of the RMS of an
+/// octave at f w = 0.5, and cutting there measured twice the error of point sampling against
+/// a supersampled reference (tests/procedural/bandlimit_test.cpp, `texgen bench noise --chart`).
+inline constexpr float kBandFadeStart = 0.25f;
+inline constexpr float kBandFadeEnd = 2.0f;
+
 /// One octave of a fractal sum.
 struct OctavePlan {
   double frequency = 1.0;    ///< lattice cells per position unit

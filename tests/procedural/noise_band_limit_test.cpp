@@ -1,4 +1,4 @@
-// Band limiting: octaves fade out by footprint (weight 1 at f w <= 1/4, 0 at f w >= 1/2),
+// Band limiting: octaves fade out by footprint (weight 1 at f w <= 1/4, 0 at f w >= 2),
 // the sum keeps its full normalisation, and a zero footprint is the full sum.
 
 #include <gtest/gtest.h>
@@ -13,19 +13,20 @@ namespace {
 using testing::bits;
 
 TEST(NoiseBandLimit, FootprintRemovesTheHighOctaves) {
-  // 4 octaves at 1, 2, 4, 8 with amplitudes 1, .5, .25, .125. w = 1/16 gives f w = 1/2 for
-  // the top octave (weight 0) and 1/4 for the one below (weight 1): the result is the
-  // 3-octave sum still divided by the 4-octave amplitude sum.
+  // 4 octaves at 1, 8, 64, 512 (lacunarity 8) with amplitudes 1, .5, .25, .125. w = 1/256
+  // gives f w = 2 for the top octave (weight 0) and 1/4 for the one below (weight 1): the
+  // result is the 3-octave sum still divided by the 4-octave amplitude sum.
   for (Basis kind : {Basis::gradient, Basis::value, Basis::simplex}) {
     NoiseSpec four;
     four.basis.kind = kind;
     four.fractal.octaves = 4;
+    four.fractal.lacunarity = 8;
     NoiseSpec three = four;
     three.fractal.octaves = 3;
     const auto points = testing::random_points(100, -4, 4, 11);
     for (std::size_t i = 0; i < points.size(); ++i) {
       const glm::dvec4 p(points.axis[0][i], points.axis[1][i], points.axis[2][i], 0);
-      const NoiseSample limited = evaluate(four, p, 1.0f / 16.0f);
+      const NoiseSample limited = evaluate(four, p, 1.0f / 256.0f);
       const NoiseSample reference = evaluate(three, p);
       const float rescale = 1.75f / 1.875f;
       EXPECT_NEAR(limited.value, reference.value * rescale, 1e-6f);
@@ -38,15 +39,15 @@ TEST(NoiseBandLimit, FootprintRemovesTheHighOctaves) {
 
 TEST(NoiseBandLimit, TransitionIsSmoothAndMonotoneInTheFootprint) {
   NoiseSpec spec;
-  spec.fractal.octaves = 1;  // one octave at f = 1: weight(w) = 1 - smoothstep(4 w - 1)
+  spec.fractal.octaves = 1;  // one octave at f = 1: weight(w) = 1 - smoothstep((w - 1/4) / (7/4))
   spec.fractal.kind = Fractal::fbm;
   const glm::dvec4 p(0.31, 0.47, 0.83, 0);
   const float full = evaluate(spec, p).value;
   ASSERT_NE(full, 0.0f);
   float previous = 1.0f;
-  for (float w = 0.25f; w <= 0.5f; w += 1.0f / 64.0f) {
+  for (float w = 0.25f; w <= 2.0f; w += 1.0f / 64.0f) {
     const float ratio = evaluate(spec, p, w).value / full;
-    const float s = std::clamp(4.0f * w - 1.0f, 0.0f, 1.0f);
+    const float s = std::clamp((w - 0.25f) / 1.75f, 0.0f, 1.0f);
     EXPECT_NEAR(ratio, 1.0f - s * s * (3.0f - 2.0f * s), 1e-5f) << "w " << w;
     EXPECT_LE(ratio, previous + 1e-6f);
     previous = ratio;

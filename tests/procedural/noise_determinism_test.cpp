@@ -60,6 +60,33 @@ TEST(NoiseDeterminism, SinglePointEqualsBatch) {
   }
 }
 
+TEST(NoiseDeterminism, PlannedNoiseObjectEqualsTheFreeFunctions) {
+  const auto points = test_points();
+  for (const NoiseSpec& spec : representative_specs()) {
+    const Noise noise(spec);
+    const auto r = testing::run_batch(spec, points.batch(), true);
+    std::vector<float> value(points.size());
+    noise.evaluate(points.batch(), SampleBatch{value.data(), {}});
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      ASSERT_EQ(bits(value[i]), bits(r.value[i])) << describe(spec.basis) << " point " << i;
+      const glm::dvec4 p(points.axis[0][i], points.axis[1][i], points.axis[2][i],
+                         points.axis[3][i]);
+      const NoiseSample planned = noise.evaluate(p, points.footprint[i]);
+      const NoiseSample free = evaluate(spec, p, points.footprint[i]);
+      ASSERT_EQ(bits(planned.value), bits(free.value)) << describe(spec.basis);
+      for (int a = 0; a < spec.basis.dimensions; ++a) {
+        ASSERT_EQ(bits(planned.gradient[a]), bits(free.gradient[a])) << describe(spec.basis);
+      }
+    }
+  }
+}
+
+TEST(NoiseDeterminism, InvalidSpecIsRefusedWhenPlanned) {
+  NoiseSpec spec;
+  spec.fractal.gain = 2.0;
+  EXPECT_THROW(Noise{spec}, std::invalid_argument);
+}
+
 TEST(NoiseDeterminism, ValueOnlyEqualsValueOfValueAndGradient) {
   const auto points = test_points();
   for (const NoiseSpec& spec : representative_specs()) {

@@ -74,13 +74,14 @@ std::function<void()> parallel_batches(const tp::NoiseSpec& spec, const TextureG
   };
 }
 
-/// The single-point API at every grid point.
+/// The single-point API at every grid point, through a noise planned once (as a caller
+/// evaluating point by point would use it).
 std::function<void()> single_points(const tp::NoiseSpec& spec, const TextureGrid& grid,
                                     std::vector<float>& out) {
-  return [&spec, &grid, &out] {
+  return [noise = tp::Noise(spec), &grid, &out] {
     for (std::size_t i = 0; i < grid.size(); ++i) {
       const glm::dvec4 position(grid.x[i], grid.y[i], grid.z[i], 0.0);
-      out[i] = tp::evaluate(spec, position, 0.0f).value;
+      out[i] = noise.evaluate(position, 0.0f).value;
     }
     do_not_optimize(out.data());
   };

@@ -22,6 +22,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include <glm/vec4.hpp>
@@ -106,11 +107,13 @@ struct NoiseSample {
 /// dimensions may be null. `footprint` (filter width in position units, >= 0) may be null:
 /// then every point is point-sampled (all octaves), bit-identical to a footprint of 0.
 ///
-/// Band limiting: the octave of frequency f gets weight 1 for f * w <= 1/4, 0 for
-/// f * w >= 1/2 and smoothstep in between; the weight depends on w only, so gradients stay
-/// exact. A faded octave falls back to the mean of its term (0 for fBm of zero-mean bases),
-/// and the sum keeps the full normalisation, so detail fades to the mean instead of being
-/// rescaled. Octaves with weight 0 in a whole SIMD vector are not computed.
+/// Band limiting: the octave of frequency f (lattice cells per unit) gets weight 1 for
+/// f * w <= 1/4, 0 for f * w >= 2 and smoothstep in between (a lattice noise keeps most of
+/// its energy below its lattice frequency, so this tracks a pixel-wide box filter better
+/// than a cut at f * w = 1/2 does); the weight depends on w only, so gradients stay exact. A faded
+/// octave falls back to the mean of its term (0 for fBm of zero-mean bases), and the sum keeps the
+/// full normalisation, so detail fades to the mean instead of being rescaled. Octaves with weight 0
+/// in a whole SIMD vector are not computed.
 struct PointBatch {
   std::size_t count = 0;
   const double* x = nullptr;
@@ -140,6 +143,31 @@ void evaluate(const NoiseSpec& spec, const PointBatch& points, const SampleBatch
 /// Single-point API: the same function (same kernels) as the batch, bit for bit, value and
 /// gradient together. `footprint` as PointBatch::footprint.
 NoiseSample evaluate(const NoiseSpec& spec, const glm::dvec4& position, float footprint = 0.0f);
+
+namespace detail {
+struct NoisePlan;
+}
+
+/// A validated noise function, planned once (per-octave frequencies, amplitudes, hash keys)
+/// and evaluated many times: the cheap way to call the single-point API in a loop.
+/// Immutable and thread-safe; copies share the plan. Same bits as the free functions.
+class Noise {
+ public:
+  /// Validates and plans `spec` (throws std::invalid_argument like validate()).
+  explicit Noise(const NoiseSpec& spec);
+
+  const NoiseSpec& spec() const noexcept { return spec_; }
+
+  /// As the free batch evaluate(), without re-planning.
+  void evaluate(const PointBatch& points, const SampleBatch& out) const;
+
+  /// As the free single-point evaluate(), without re-planning.
+  NoiseSample evaluate(const glm::dvec4& position, float footprint = 0.0f) const;
+
+ private:
+  NoiseSpec spec_;
+  std::shared_ptr<const detail::NoisePlan> plan_;
+};
 
 /// The SIMD target the batch API dispatches to on this machine (e.g. "AVX3", "AVX2").
 std::string active_simd_target();
