@@ -15,12 +15,12 @@ namespace texgen::core {
 
 /// One point of a surface where a field is evaluated.
 struct SurfaceSample {
-  glm::dvec3 position{0.0};          ///< object space, object units
-  glm::vec3 normal{0.0f, 0.0f, 1.0f};  ///< unit surface normal
+  glm::dvec3 position{0.0};               ///< object space, object units
+  glm::vec3 normal{0.0f, 0.0f, 1.0f};     ///< unit surface normal
   glm::vec3 tangent{1.0f, 0.0f, 0.0f};    ///< unit, along +u
   glm::vec3 bitangent{0.0f, 1.0f, 0.0f};  ///< unit, along +v (OpenGL convention)
   glm::vec2 uv{0.0f};                     ///< texture coordinates, origin bottom-left
-  float footprint = 0.0f;  ///< filter width in object units (0 = point sample)
+  float footprint = 0.0f;                 ///< filter width in object units (0 = point sample)
 };
 
 /// What a field says about one sample.
