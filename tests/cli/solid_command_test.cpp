@@ -51,6 +51,17 @@ TEST(CliSolid, MarbleSetHasFiveReadableFilesInTheDocumentedFormats) {
             "sRGB");
 }
 
+TEST(CliSolid, SuccessSaysWhatWasWrittenUnlessQuiet) {
+  Sandbox sandbox;
+  const testing::RunResult loud = sandbox.run("solid wood --size 32 -o out");
+  expect_success(loud);
+  EXPECT_EQ(loud.out.rfind("wrote out/wood_", 0), 0u) << loud.out;
+  EXPECT_NE(loud.out.find("32x32"), std::string::npos) << loud.out;
+  const testing::RunResult quiet = sandbox.run("--quiet solid wood --size 32 -o quiet");
+  expect_success(quiet);
+  EXPECT_EQ(quiet.out, "");
+}
+
 TEST(CliSolid, ManifestRecordsEverythingNeededToReproduceTheSet) {
   Sandbox sandbox;
   expect_success(sandbox.run("solid marble --size 32 --seed 5 -o out"));

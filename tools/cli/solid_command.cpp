@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -184,6 +185,13 @@ void run_solid(const SolidRequest& request, const GlobalOptions& global) {
   tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
   arena.execute([&] { core::write_texture_set(set, request.output); });
   output.keep();
+  if (!global.quiet) {
+    const std::filesystem::path prefix = std::filesystem::path(request.output) / name;
+    std::cout << "wrote " << prefix.string() << "_{basecolor,height,normal}.png, "
+              << prefix.string() << "_displacement.exr, " << prefix.string() << ".json ("
+              << domain.region.width << "x" << domain.region.height << " px, "
+              << static_cast<long>(milliseconds_since(setup_start)) << " ms)\n";
+  }
 }
 
 }  // namespace
