@@ -9,7 +9,7 @@ namespace texgen::procedural {
 namespace {
 
 using nlohmann::json;
-using testing::random_points;
+using testing::random_positions;
 using testing::same_bits;
 using testing::samples_at;
 
@@ -20,7 +20,7 @@ TEST_P(SolidDeterminismTest, SameSeedGivesSameBits) {
   options.seed = 42;
   const auto a = make_solid(GetParam(), json::object(), options);
   const auto b = make_solid(GetParam(), json::object(), options);
-  const auto points = random_points(600, -2.0, 2.0);
+  const auto points = random_positions(600, -2.0, 2.0);
   const auto first = samples_at(*a, points, 0.001f);
   const auto second = samples_at(*b, points, 0.001f);
   for (std::size_t i = 0; i < points.size(); ++i) EXPECT_TRUE(same_bits(first[i], second[i])) << i;
@@ -28,7 +28,7 @@ TEST_P(SolidDeterminismTest, SameSeedGivesSameBits) {
 
 TEST_P(SolidDeterminismTest, BatchSplitDoesNotChangeBits) {
   const auto field = make_solid(GetParam(), json::object(), {});
-  const auto points = random_points(700, -1.0, 1.0);  // spans several internal chunks
+  const auto points = random_positions(700, -1.0, 1.0);  // spans several internal chunks
   const auto whole = samples_at(*field, points);
   for (std::size_t i = 0; i < points.size(); i += 37) {
     EXPECT_TRUE(same_bits(whole[i], testing::sample_at(*field, points[i]))) << i;
@@ -42,7 +42,7 @@ TEST_P(SolidDeterminismTest, DifferentSeedGivesADifferentTexture) {
   two.seed = 2;
   const auto a = make_solid(GetParam(), json::object(), one);
   const auto b = make_solid(GetParam(), json::object(), two);
-  const auto points = random_points(400, 0.0, 1.0);
+  const auto points = random_positions(400, 0.0, 1.0);
   const auto first = samples_at(*a, points);
   const auto second = samples_at(*b, points);
   std::size_t differing = 0;

@@ -16,7 +16,7 @@ namespace texgen::procedural {
 namespace {
 
 using nlohmann::json;
-using testing::random_points;
+using testing::random_positions;
 using testing::sample_at;
 
 struct GradientCase {
@@ -80,7 +80,7 @@ TEST_P(SolidGradientTest, AnalyticGradientMatchesCentralDifferences) {
   const auto field = make_solid(c.pattern, c.parameters, options);
   ASSERT_TRUE(field->has_analytic_gradient());
 
-  const auto points = random_points(150, 0.05, 0.95);
+  const auto points = random_positions(150, 0.05, 0.95);
   int compared = 0;
   double worst = 0.0;
   for (const glm::dvec3& p : points) {

@@ -36,8 +36,8 @@ inline std::vector<core::FieldSample> samples_at(const core::Field& field,
 }
 
 /// `count` reproducible pseudo-random points in [lo, hi)^3.
-inline std::vector<glm::dvec3> random_points(std::size_t count, double lo, double hi,
-                                             std::uint64_t seed = 1) {
+inline std::vector<glm::dvec3> random_positions(std::size_t count, double lo, double hi,
+                                                std::uint64_t seed = 1) {
   std::uint64_t state = seed * 0x9E3779B97F4A7C15ull + 1;
   const auto next = [&] {
     state = state * 6364136223846793005ull + 1442695040888963407ull;
