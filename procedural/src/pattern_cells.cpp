@@ -81,9 +81,9 @@ class CellsField final : public SolidField {
     }
   }
 
-  NoiseSpec cells_;
+  Noise cells_;  // planned once, evaluated per chunk
   GradientWarp warp_;
-  NoiseSpec detail_;
+  Noise detail_;  // planned once, evaluated per chunk
   CellsShape shape_;
   ColorRamp ramp_;
 };

@@ -47,7 +47,7 @@ class CloudsField final : public SolidField {
     }
   }
 
-  NoiseSpec noise_;
+  Noise noise_;  // planned once, evaluated per chunk
   CloudsShape shape_;
   ColorRamp ramp_;
 };

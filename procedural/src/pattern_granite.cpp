@@ -47,7 +47,7 @@ class GraniteField final : public SolidField {
     }
   }
 
-  NoiseSpec noise_;
+  Noise noise_;  // planned once, evaluated per chunk
   ColorRamp ramp_;
 };
 

@@ -71,8 +71,8 @@ class MarbleField final : public SolidField {
     }
   }
 
-  NoiseSpec turbulence_;
-  glm::dvec3 wave_;  // vein wave vector: cycles/unit along each axis
+  Noise turbulence_;  // planned once, evaluated per chunk
+  glm::dvec3 wave_;   // vein wave vector: cycles/unit along each axis
   double wave_frequency_;
   double turbulence_strength_;
   ColorRamp ramp_;

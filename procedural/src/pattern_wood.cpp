@@ -102,7 +102,7 @@ class WoodField final : public SolidField {
     }
   }
 
-  NoiseSpec noise_;
+  Noise noise_;  // planned once, evaluated per chunk
   // The grain noise at p with the along-axis coordinate shrunk by grain_stretch, and its
   // gradient with respect to p (the chain rule through that linear map).
   void evaluate_grain(const PointChunk& points, NoiseChunk& grain) const {
@@ -125,7 +125,7 @@ class WoodField final : public SolidField {
     }
   }
 
-  NoiseSpec grain_;
+  Noise grain_;  // planned once, evaluated per chunk
   WoodShape shape_;
   ColorRamp ramp_;
   glm::vec3 mean_color_;

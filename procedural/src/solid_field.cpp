@@ -9,11 +9,11 @@
 
 namespace texgen::procedural::solid_impl {
 
-void evaluate_noise(const NoiseSpec& spec, const PointChunk& points, NoiseChunk& out) {
+void evaluate_noise(const Noise& noise, const PointChunk& points, NoiseChunk& out) {
   SampleBatch batch;
   batch.value = out.value.data();
   batch.gradient = {out.dx.data(), out.dy.data(), out.dz.data(), nullptr};
-  evaluate(spec, points.batch(), batch);
+  noise.evaluate(points.batch(), batch);
 }
 
 SolidField::SolidField(std::string pattern, nlohmann::json parameters, float amplitude,

@@ -37,8 +37,8 @@ struct NoiseChunk {
   glm::vec3 gradient(std::size_t i) const { return {dx[i], dy[i], dz[i]}; }
 };
 
-/// Evaluates the 3D noise `spec` (band-limited by the footprints) over `points`.
-void evaluate_noise(const NoiseSpec& spec, const PointChunk& points, NoiseChunk& out);
+/// Evaluates the 3D `noise` (band-limited by the footprints) over `points`.
+void evaluate_noise(const Noise& noise, const PointChunk& points, NoiseChunk& out);
 
 /// Base of the pattern fields: chunking, generator name, parameters, height bound.
 class SolidField : public core::Field {

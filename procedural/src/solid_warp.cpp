@@ -22,7 +22,7 @@ GradientWarp::GradientWarp(ParameterReader& parameters, std::uint64_t seed, doub
   const double frequency = frequency_for_period(parameters.number("warp_frequency"), tile_period);
   parameters.adjust("warp_frequency", frequency);
   for (std::size_t r = 0; r < 3; ++r) {
-    NoiseSpec& spec = components_[r];
+    NoiseSpec spec;
     spec.basis.kind = Basis::gradient;
     spec.basis.dimensions = 3;
     spec.basis.seed = derive_seed(seed, 100 + r);
@@ -34,6 +34,7 @@ GradientWarp::GradientWarp(ParameterReader& parameters, std::uint64_t seed, doub
     spec.fractal.frequency = frequency;
     spec.fractal.octaves = parameters.number("warp_octaves");
     validate_noise(parameters, spec);
+    components_.emplace_back(spec);
   }
 }
 

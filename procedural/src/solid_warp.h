@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <vector>
 
 #include "solid_field.h"
 #include "solid_parameters.h"
@@ -33,7 +34,7 @@ class GradientWarp {
   void apply(PointChunk& points, WarpJacobian& jacobian) const;
 
  private:
-  std::array<NoiseSpec, 3> components_{};
+  std::vector<Noise> components_;  ///< W_x, W_y, W_z, planned once
   double amplitude_ = 0.0;
 };
 
