@@ -19,6 +19,7 @@
 #include "map_encoding.hpp"
 #include "staged_files.hpp"
 #include "texgen/core/error.hpp"
+#include "texgen/core/text_file.hpp"
 #include "texgen/core/texture_set.hpp"
 
 namespace texgen::core {
@@ -86,20 +87,6 @@ nlohmann::json complete_manifest(const TextureSet& set) {
                                  {"unit", "object units"}};
   manifest["normal_convention"] = "OpenGL (+X right, +Y up), tangent space";
   return manifest;
-}
-
-void write_text_file(const std::string& text, const std::filesystem::path& path,
-                     const std::filesystem::path& reported_path) {
-  std::FILE* file = std::fopen(path.c_str(), "wb");
-  if (file == nullptr) {
-    throw Error(reported_path.string(), std::string("cannot create: ") + std::strerror(errno));
-  }
-  const bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
-  const int write_errno = errno;
-  if (std::fclose(file) != 0 || !written) {
-    throw Error(reported_path.string(),
-                std::string("cannot write: ") + std::strerror(written ? errno : write_errno));
-  }
 }
 
 }  // namespace
@@ -170,7 +157,8 @@ void write_texture_set(const TextureSet& set, const std::filesystem::path& dir) 
   const std::string manifest_name = set.name + ".json";
   const std::string manifest_text =
       manifest.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-  write_text_file(manifest_text, staged.stage(manifest_name), staged.final_path(manifest_name));
+  detail::write_text_file(manifest_text, staged.stage(manifest_name),
+                          staged.final_path(manifest_name));
   staged.commit();
 }
 

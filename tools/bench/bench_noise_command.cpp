@@ -8,11 +8,11 @@
 #include <thread>
 
 #include "accuracy_chart.hpp"
-#include "atomic_write.hpp"
 #include "noise_bench_report.hpp"
 #include "noise_throughput.hpp"
 #include "svg_plot.hpp"
 #include "texgen/core/progress.hpp"
+#include "texgen/core/text_file.hpp"
 #include "texgen/procedural/noise.hpp"
 #include "texture_grid.hpp"
 
@@ -30,8 +30,8 @@ struct BenchNoiseOptions {
 void run_bench_noise(const BenchNoiseOptions& options, const GlobalOptions& global) {
   using namespace texgen::bench;
   const bool with_chart = !options.chart_path.empty();
-  if (with_chart) require_writable_destination(options.chart_path);
-  if (!options.json_path.empty()) require_writable_destination(options.json_path);
+  if (with_chart) core::require_writable_destination(options.chart_path);
+  if (!options.json_path.empty()) core::require_writable_destination(options.json_path);
   // Progress units: one per timed round of the throughput workloads; with the chart, one
   // for its reference and one per method.
   const auto chart_steps = with_chart ? bench::chart_methods().size() + 1 : 0;
@@ -56,9 +56,10 @@ void run_bench_noise(const BenchNoiseOptions& options, const GlobalOptions& glob
   }
 
   std::cout << format_table(result) << std::flush;
-  if (with_chart) write_file_atomically(options.chart_path, render_svg(chart_plot(result)));
+  if (with_chart)
+    core::write_text_file_atomically(options.chart_path, render_svg(chart_plot(result)));
   if (!options.json_path.empty()) {
-    write_file_atomically(options.json_path, to_json(result).dump(2) + "\n");
+    core::write_text_file_atomically(options.json_path, to_json(result).dump(2) + "\n");
   }
 }
 
