@@ -1,6 +1,6 @@
 // Temporary names, then renames: the atomic part of writing a texture set.
 
-#include "staged_files.hpp"
+#include "texgen/core/staged_files.hpp"
 
 #include <unistd.h>
 
@@ -9,7 +9,7 @@
 
 #include "texgen/core/error.hpp"
 
-namespace texgen::core::detail {
+namespace texgen::core {
 
 namespace {
 /// Distinguishes temporaries of concurrent writers inside one process.
@@ -55,4 +55,4 @@ void StagedFiles::commit() {
   committed_ = true;
 }
 
-}  // namespace texgen::core::detail
+}  // namespace texgen::core

@@ -9,8 +9,8 @@
 #include <cstring>
 #include <system_error>
 
-#include "staged_files.hpp"
 #include "texgen/core/error.hpp"
+#include "texgen/core/staged_files.hpp"
 
 namespace texgen::core {
 
@@ -50,7 +50,7 @@ void require_writable_destination(const std::filesystem::path& path) {
 void write_text_file_atomically(const std::filesystem::path& path, const std::string& text) {
   const std::filesystem::path folder =
       path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  detail::StagedFiles staged(folder);
+  StagedFiles staged(folder);
   const std::string name = path.filename().string();
   detail::write_text_file(text, staged.stage(name), path);
   staged.commit();

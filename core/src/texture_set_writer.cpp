@@ -17,8 +17,8 @@
 
 #include "image_file.hpp"
 #include "map_encoding.hpp"
-#include "staged_files.hpp"
 #include "texgen/core/error.hpp"
+#include "texgen/core/staged_files.hpp"
 #include "texgen/core/text_file.hpp"
 #include "texgen/core/texture_set.hpp"
 
@@ -114,9 +114,8 @@ void prepare_output_folder(const std::filesystem::path& dir) {
   }
 }
 
-void write_texture_set(const TextureSet& set, const std::filesystem::path& dir) {
+void stage_texture_set(const TextureSet& set, StagedFiles& staged) {
   check_texture_set(set);
-  prepare_output_folder(dir);
 
   using detail::ImageFileFormat;
   const ImageFileFormat srgb8{"png", OIIO::TypeDesc::UINT8, "sRGB"};
@@ -125,7 +124,6 @@ void write_texture_set(const TextureSet& set, const std::filesystem::path& dir) 
   const ImageFileFormat float32{"openexr", OIIO::TypeDesc::FLOAT, "Linear"};
 
   const auto start = std::chrono::steady_clock::now();
-  detail::StagedFiles staged(dir);
   struct MapFile {
     std::string name;
     std::filesystem::path temporary;
@@ -159,6 +157,13 @@ void write_texture_set(const TextureSet& set, const std::filesystem::path& dir) 
       manifest.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
   detail::write_text_file(manifest_text, staged.stage(manifest_name),
                           staged.final_path(manifest_name));
+}
+
+void write_texture_set(const TextureSet& set, const std::filesystem::path& dir) {
+  check_texture_set(set);
+  prepare_output_folder(dir);
+  StagedFiles staged(dir);
+  stage_texture_set(set, staged);
   staged.commit();
 }
 

@@ -43,4 +43,10 @@ void prepare_output_folder(const std::filesystem::path& dir);
 /// caller's task arena); the bytes do not depend on it.
 void write_texture_set(const TextureSet& set, const std::filesystem::path& dir);
 
+class StagedFiles;
+/// Writes the set's files (as write_texture_set does) as temporaries of `staged`, to be
+/// renamed with other files (a textured mesh, say) by one StagedFiles::commit(). The folder
+/// must exist. Throws core::Error naming the file and the reason.
+void stage_texture_set(const TextureSet& set, StagedFiles& staged);
+
 }  // namespace texgen::core

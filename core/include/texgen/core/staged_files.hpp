@@ -1,13 +1,16 @@
 #pragma once
-// A group of files written under temporary names in their target folder and renamed into
-// place together, so that a failure leaves no partial group behind.
+/// \file
+/// A group of files written under temporary names in their target folder and renamed into
+/// place together, so that a failure leaves no partial group behind. Texture sets, textured
+/// meshes (mesh + material + maps) and renders all land through it.
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
-namespace texgen::core::detail {
+namespace texgen::core {
 
+/// Not thread-safe: stage every file first, then write the temporaries in parallel if needed.
 class StagedFiles {
  public:
   /// Files will land in `dir`, which must exist.
@@ -39,4 +42,4 @@ class StagedFiles {
   bool committed_ = false;
 };
 
-}  // namespace texgen::core::detail
+}  // namespace texgen::core
