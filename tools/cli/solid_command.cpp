@@ -17,9 +17,9 @@
 
 #include "global_options.hpp"
 #include "output_folder.hpp"
-#include "parameter_overrides.hpp"
 #include "pattern_help.hpp"
 #include "region_option.hpp"
+#include "solid_field_options.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/core/progress.hpp"
 #include "texgen/core/texture_set.hpp"
@@ -38,9 +38,7 @@ struct SolidRequest {
   int size = 1024;
   bool tileable = false;
   double tile_period = 0.0;
-  std::string seed;  ///< decimal 0..2^64-1, empty = from the preset or 0
-  std::string preset;
-  std::vector<std::string> assignments;
+  SolidFieldRequest field;  ///< pattern is taken from `pattern` above
   std::string region;
   double extent = 1.0;
   std::string output;
@@ -54,24 +52,6 @@ std::string number_text(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%g", value);
   return buffer;
-}
-
-/// The pattern from the command line and/or the preset; they must agree when both are given.
-std::string resolve_pattern(const SolidRequest& request,
-                            const std::optional<procedural::SolidPreset>& preset) {
-  if (preset && !request.pattern.empty() && preset->pattern != request.pattern) {
-    throw core::Error("--preset " + request.preset, "is for pattern '" + preset->pattern +
-                                                        "' but the command asks for '" +
-                                                        request.pattern + "'; drop one of them");
-  }
-  if (!request.pattern.empty()) {
-    return request.pattern;
-  }
-  if (preset) {
-    return preset->pattern;
-  }
-  throw core::Error("texgen solid", "no pattern given; name one of " + pattern_names() +
-                                        " (or give --preset); see texgen solid --list");
 }
 
 /// The tile period in object units: --tile-period, else the extent with --tileable, else 0.
@@ -93,21 +73,6 @@ bool image_wraps(double extent, double period) {
   }
   const double periods = extent / period;
   return std::round(periods) >= 1.0 && std::abs(periods - std::round(periods)) <= 1e-9 * periods;
-}
-
-/// --seed S, or the preset's seed, or 0.
-std::uint64_t resolve_seed(const SolidRequest& request,
-                           const std::optional<procedural::SolidPreset>& preset) {
-  if (request.seed.empty()) {
-    return preset ? preset->seed.value_or(0) : 0;
-  }
-  std::uint64_t seed = 0;
-  const char* const end = request.seed.data() + request.seed.size();
-  const auto [next, error] = std::from_chars(request.seed.data(), end, seed);
-  if (error != std::errc() || next != end) {
-    throw core::Error("--seed " + request.seed, "must be a whole number from 0 to 2^64-1");
-  }
-  return seed;
 }
 
 double milliseconds_since(std::chrono::steady_clock::time_point start) {
@@ -137,14 +102,6 @@ void run_solid(const SolidRequest& request, const GlobalOptions& global) {
     throw core::Error("--extent " + number_text(request.extent),
                       "must be a finite tile edge > 0 in object units");
   }
-  std::optional<procedural::SolidPreset> preset;
-  if (!request.preset.empty()) {
-    preset = procedural::load_solid_preset(request.preset);
-  }
-  const std::string pattern = resolve_pattern(request, preset);
-  const std::string name = request.name.empty() ? pattern : request.name;
-  core::check_texture_set_name(name);
-
   core::TileDomain domain;
   domain.size = request.size;
   domain.extent = request.extent;
@@ -155,31 +112,29 @@ void run_solid(const SolidRequest& request, const GlobalOptions& global) {
     domain.region = core::PixelRegion{0, 0, request.size, request.size};
   }
 
-  procedural::SolidOptions options;
-  options.seed = resolve_seed(request, preset);
-  options.tile_period = resolve_tile_period(request);
-  const nlohmann::json parameters =
-      apply_overrides(preset ? preset->parameters : nlohmann::json::object(),
-                      parse_assignments(request.assignments));
-
   const auto setup_start = std::chrono::steady_clock::now();
-  const std::unique_ptr<core::Field> field = procedural::make_solid(pattern, parameters, options);
-  const double setup_ms = milliseconds_since(setup_start);
+  SolidFieldRequest field_request = request.field;
+  field_request.pattern = request.pattern;
+  const SolidFieldChoice choice =
+      resolve_solid_field(field_request, resolve_tile_period(request), "texgen solid");
+  const std::string& pattern = choice.pattern;
+  const std::string name = request.name.empty() ? pattern : request.name;
+  core::check_texture_set_name(name);
   OutputFolder output(request.output);
 
   core::Progress progress("texgen solid " + pattern, static_cast<std::size_t>(domain.region.height),
                           !global.quiet);
-  core::TextureSet set = core::bake_tile(*field, domain, global.threads, progress);
+  core::TextureSet set = core::bake_tile(*choice.field, domain, global.threads, progress);
   set.name = name;
   nlohmann::json& manifest = set.manifest;
   manifest["version"] = TEXGEN_VERSION;
-  manifest["seed"] = options.seed;
-  manifest["tileable"] = image_wraps(domain.extent, options.tile_period);
-  manifest["tile_period"] = options.tile_period;
-  manifest["timings_ms"]["setup"] = setup_ms;
+  manifest["seed"] = choice.seed;
+  manifest["tileable"] = image_wraps(domain.extent, resolve_tile_period(request));
+  manifest["tile_period"] = resolve_tile_period(request);
+  manifest["timings_ms"]["setup"] = choice.setup_ms;
   manifest["command_line"] = global.command_line;
-  if (preset) {
-    manifest["preset"] = request.preset;
+  if (choice.preset) {
+    manifest["preset"] = request.field.preset;
   }
   // The writer's parallelism stays within --threads too.
   tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
@@ -226,18 +181,7 @@ void register_solid(CLI::App& app, const GlobalOptions& global) {
                        "Exact period in x and y in object units, e.g. extent/4 for 4x4 "
                        "repeats (implies tiling; default: the extent with --tileable)")
           ->type_name("P");
-  solid->add_option("--seed", request->seed, "Noise seed, 0..2^64-1 (default: preset or 0)")
-      ->type_name("S");
-  solid
-      ->add_option("--preset", request->preset,
-                   "Preset: a JSON file {\"pattern\", \"seed\", \"parameters\"} or a shipped "
-                   "preset name (see --list)")
-      ->type_name("FILE|NAME");
-  solid
-      ->add_option("--set", request->assignments,
-                   "Override a parameter, key=value (value as JSON, else as text); repeatable")
-      ->type_name("KEY=VALUE")
-      ->allow_extra_args(false);
+  add_solid_field_options(*solid, request->field);
   solid
       ->add_option("--region", request->region,
                    "Render only x,y,width,height (pixels, origin top-left) of the full image; "
