@@ -17,6 +17,24 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# --- Step: the Khronos glTF-Validator (npm) that tests/surfaces/gltf_validator_test.cpp runs.
+# Installs node/npm if missing, then the pinned package from its lockfile; skipped when
+# node_modules already matches package-lock.json.
+validator_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/tests/tools/gltf-validator"
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  echo "texgen setup: installing nodejs npm" >&2
+  node_sudo=()
+  if [ "$(id -u)" -ne 0 ]; then node_sudo=(sudo); fi
+  "${node_sudo[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${node_sudo[@]}" apt-get install -y -qq --no-install-recommends \
+    nodejs npm >/dev/null
+fi
+if [ ! -f "$validator_dir/node_modules/.package-lock.json" ] ||
+   [ "$validator_dir/package-lock.json" -nt "$validator_dir/node_modules/.package-lock.json" ]; then
+  npm ci --prefix "$validator_dir" --silent --no-audit --no-fund >/dev/null
+fi
+# --- End of the glTF-Validator step.
+
 if [ ${#missing[@]} -eq 0 ]; then
   exit 0
 fi

@@ -1,0 +1,90 @@
+#pragma once
+// A small 2D bit mask (row-major, 64-bit words) for chart footprints and the packer's map.
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <vector>
+
+namespace texgen::surfaces::detail {
+
+class BitMask {
+ public:
+  BitMask() = default;
+  BitMask(int width, int height);
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  int words_per_row() const { return words_; }
+
+  bool test(int x, int y) const { return (row(y)[x >> 6] >> (x & 63)) & 1u; }
+  void set(int x, int y) { row(y)[x >> 6] |= std::uint64_t{1} << (x & 63); }
+
+  const std::uint64_t* row(int y) const {
+    return bits_.data() + static_cast<std::size_t>(y) * words_;
+  }
+  std::uint64_t* row(int y) { return bits_.data() + static_cast<std::size_t>(y) * words_; }
+
+  /// The 64 bits of row y starting at column x >= 0 (bits past the last word read as 0).
+  std::uint64_t bits_at(int x, int y) const {
+    const std::uint64_t* r = row(y);
+    const int word = x >> 6;
+    const int shift = x & 63;
+    if (word >= words_) return 0;
+    std::uint64_t bits = r[word] >> shift;
+    if (shift != 0 && word + 1 < words_) bits |= r[word + 1] << (64 - shift);
+    return bits;
+  }
+
+  /// ORs `other` into this mask with its (0, 0) at (x, y); parts outside are dropped.
+  void add(const BitMask& other, int x, int y);
+
+  /// This mask turned by `turn` quarter turns counter-clockwise: texel (c, r) goes to
+  /// (H-1-r, c), (W-1-c, H-1-r) or (r, W-1-c) for turns 1, 2, 3.
+  BitMask turned(int turn) const;
+
+  /// This mask grown by `radius` texels in every direction (square neighbourhood); the
+  /// result is (W + 2 radius) x (H + 2 radius) with this mask's (0, 0) at (radius, radius).
+  BitMask dilated(int radius) const;
+
+  /// Number of set bits in row y.
+  int count_row(int y) const;
+
+  /// Calls f(begin, end) for every maximal run of clear bits [begin, end) in row y.
+  template <typename F>
+  void for_each_clear_run(int y, F&& f) const {
+    int x = 0;
+    while (x < width_) {
+      // Skip set bits.
+      while (x < width_) {
+        const std::uint64_t clear = ~bits_at(x, y);
+        if (clear == 0) {
+          x += 64;
+          continue;
+        }
+        x += std::countr_zero(clear);
+        break;
+      }
+      if (x >= width_) return;
+      const int begin = x;
+      while (x < width_) {
+        const std::uint64_t set = bits_at(x, y);
+        if (set == 0) {
+          x += 64;
+          continue;
+        }
+        x += std::countr_zero(set);
+        break;
+      }
+      f(begin, std::min(x, width_));
+    }
+  }
+
+ private:
+  int width_ = 0;
+  int height_ = 0;
+  int words_ = 0;
+  std::vector<std::uint64_t> bits_;
+};
+
+}  // namespace texgen::surfaces::detail
