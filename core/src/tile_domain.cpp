@@ -18,6 +18,7 @@
 #include <glm/geometric.hpp>
 
 #include "texgen/core/error.hpp"
+#include "texgen/core/tangent_space_normal.hpp"
 
 namespace texgen::core {
 
@@ -81,12 +82,6 @@ void check_memory(const PixelRegion& region) {
                     std::to_string(static_cast<double>(available) / kGiB) +
                     " GiB; render it in smaller regions");
   }
-}
-
-/// Unit tangent-space normal of a height field with object-space gradient `gradient`.
-glm::vec3 normal_from_gradient(const glm::vec3& gradient, const SurfaceSample& sample) {
-  return glm::normalize(
-      glm::vec3(-glm::dot(gradient, sample.tangent), -glm::dot(gradient, sample.bitangent), 1.0f));
 }
 
 /// Central differences over half a texel along the tangent frame, for fields without an
@@ -166,7 +161,7 @@ void bake_row(const Field& field, const TileLayout& layout, int row, const MapPo
                               static_cast<std::size_t>(start);
     for (std::size_t c = 0; c < n; ++c) {
       const std::size_t texel = first + c;
-      const glm::vec3 normal = normal_from_gradient(out[c].height_gradient, in[c]);
+      const glm::vec3 normal = tangent_space_normal(out[c].height_gradient, in[c]);
       for (std::size_t k = 0; k < 3; ++k) {
         maps.color[3 * texel + k] = out[c].color[static_cast<glm::length_t>(k)];
         maps.normal[3 * texel + k] = normal[static_cast<glm::length_t>(k)];

@@ -1,0 +1,353 @@
+// Seams of a baked atlas: a point on an edge whose two halfedges carry different uvs is
+// looked up in both charts (bilinear, clamp-to-edge, as a renderer does) and the two colours
+// must agree, on the full-size map and on MIP level 2 (box-downsampled by 4).
+//
+// Bound for the position field (colour = position mapped linearly to [0,1]): a bilinear
+// lookup at x reads 4 texel centres c_k with |c_k - x|_inf <= 1 texel (clamping at the image
+// edge keeps that), so |c_k - x|_2 <= sqrt2. Each holds the field at q_k = c_k (covered) or
+// at the chart point nearest to c_k (border texel), which is no farther from c_k than x is,
+// so |q_k - x| <= 2 sqrt2 texels. Coordinate j of the position changes by at most S_j per
+// texel of uv distance, S_j = max |grad_uv p_j| / size over the faces between q_k and x (we
+// take the faces around the edge's two end vertices: every face is several texels wide at
+// the sizes used, and we assume q_k lies on x's chart or on the chart across the seam), so
+// each lookup is within 2 sqrt2 S_j of p_j(x) and the two sides of a seam differ by at most
+// 4 sqrt2 S_j / range_j in colour channel j, plus float rounding (1e-5).
+//
+// Solid textures (marble) are not Lipschitz at texel scale, so there the test is relative:
+// at seams the lookups must be about as close to the field as lookups inside the charts
+// (mean errors), on the full-size map against the field at the texel footprint and on MIP
+// level 2 against the field band-limited to a 4-texel footprint.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "surfaces_test_support.hpp"
+#include "texgen/procedural/solid.hpp"
+#include "texgen/surfaces/atlas_bake.hpp"
+#include "texgen/surfaces/mesh_generators.hpp"
+#include "texgen/surfaces/mesh_import.hpp"
+#include "texgen/surfaces/tangent_frame.hpp"
+
+namespace texgen::surfaces {
+namespace {
+
+/// colour = position mapped from the box [lo, hi] to [0, 1]^3.
+class SeamPositionField : public core::Field {
+ public:
+  SeamPositionField(const glm::dvec3& lo, const glm::dvec3& hi) : lo_(lo), hi_(hi) {}
+  void evaluate(std::span<const core::SurfaceSample> samples,
+                std::span<core::FieldSample> out) const override {
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      out[i] = {};
+      out[i].color = glm::vec3((samples[i].position - lo_) / (hi_ - lo_));
+    }
+  }
+  float height_amplitude() const override { return 1.0f; }
+  std::string generator() const override { return "test:position"; }
+  nlohmann::json parameters() const override { return nlohmann::json::object(); }
+  glm::dvec3 range() const { return hi_ - lo_; }
+
+ private:
+  glm::dvec3 lo_, hi_;
+};
+
+glm::dvec3 to_glm(const TriMesh::Point& p) {
+  return {p[0], p[1], p[2]};
+}
+glm::dvec2 to_glm(const TriMesh::TexCoord2D& t) {
+  return {t[0], t[1]};
+}
+
+/// A square float image, interleaved.
+struct Image {
+  int size = 0;
+  int channels = 0;
+  std::vector<float> pixels;
+
+  explicit Image(const OIIO::ImageBuf& buf)
+      : size(buf.spec().width),
+        channels(buf.nchannels()),
+        pixels(static_cast<std::size_t>(size) * static_cast<std::size_t>(size) *
+               static_cast<std::size_t>(channels)) {
+    EXPECT_TRUE(buf.get_pixels(buf.roi(), OIIO::TypeDesc::FLOAT, pixels.data()));
+  }
+  Image(int s, int c)
+      : size(s),
+        channels(c),
+        pixels(static_cast<std::size_t>(s) * static_cast<std::size_t>(s) *
+               static_cast<std::size_t>(c)) {}
+
+  float& at(int i, int j, int k) {
+    return pixels[(static_cast<std::size_t>(j) * static_cast<std::size_t>(size) +
+                   static_cast<std::size_t>(i)) *
+                      static_cast<std::size_t>(channels) +
+                  static_cast<std::size_t>(k)];
+  }
+  float at(int i, int j, int k) const { return const_cast<Image*>(this)->at(i, j, k); }
+
+  /// Bilinear lookup at uv (origin bottom-left, texel centres at (i + 0.5) / size),
+  /// clamp-to-edge.
+  glm::vec3 bilinear(const glm::dvec2& uv) const {
+    const double x = uv.x * size - 0.5, y = (1.0 - uv.y) * size - 0.5;
+    const double x0 = std::floor(x), y0 = std::floor(y);
+    const double fx = x - x0, fy = y - y0;
+    const auto clamp = [&](double v) { return std::clamp(static_cast<int>(v), 0, size - 1); };
+    const int xa = clamp(x0), xb = clamp(x0 + 1), ya = clamp(y0), yb = clamp(y0 + 1);
+    glm::vec3 out(0.0f);
+    for (int k = 0; k < std::min(channels, 3); ++k) {
+      const double top = double{at(xa, ya, k)} * (1.0 - fx) + double{at(xb, ya, k)} * fx;
+      const double bottom = double{at(xa, yb, k)} * (1.0 - fx) + double{at(xb, yb, k)} * fx;
+      out[k] = static_cast<float>(top * (1.0 - fy) + bottom * fy);
+    }
+    return out;
+  }
+
+  /// MIP level `levels` down: box average of 2^levels x 2^levels blocks.
+  Image downsampled(int levels) const {
+    const int factor = 1 << levels;
+    Image out(size / factor, channels);
+    for (int j = 0; j < out.size; ++j) {
+      for (int i = 0; i < out.size; ++i) {
+        for (int k = 0; k < channels; ++k) {
+          double sum = 0.0;
+          for (int dj = 0; dj < factor; ++dj) {
+            for (int di = 0; di < factor; ++di)
+              sum += double{at(i * factor + di, j * factor + dj, k)};
+          }
+          out.at(i, j, k) = static_cast<float>(sum / (factor * factor));
+        }
+      }
+    }
+    return out;
+  }
+};
+
+/// One point of a seam edge: its uv in the two charts and where it is on the surface.
+struct SeamPoint {
+  glm::dvec2 uv_a, uv_b;
+  glm::dvec3 position;
+  TriMesh::FaceHandle face_a;
+  TriMesh::VertexHandle from, to;  ///< the edge's end vertices
+};
+
+/// Points along every seam edge, about one per texel of a `size` map (at least 2 per edge).
+std::vector<SeamPoint> seam_points(const TriMesh& mesh, int size) {
+  std::vector<SeamPoint> points;
+  for (const auto eh : mesh.edges()) {
+    if (mesh.is_boundary(eh)) continue;
+    const auto h0 = mesh.halfedge_handle(eh, 0), h1 = mesh.halfedge_handle(eh, 1);
+    const glm::dvec3 from = to_glm(mesh.point(mesh.from_vertex_handle(h0)));
+    const glm::dvec3 to = to_glm(mesh.point(mesh.to_vertex_handle(h0)));
+    const glm::dvec2 a_from = to_glm(mesh.texcoord2D(mesh.prev_halfedge_handle(h0)));
+    const glm::dvec2 a_to = to_glm(mesh.texcoord2D(h0));
+    const glm::dvec2 b_from = to_glm(mesh.texcoord2D(h1));
+    const glm::dvec2 b_to = to_glm(mesh.texcoord2D(mesh.prev_halfedge_handle(h1)));
+    if (a_from == b_from && a_to == b_to) continue;  // not a seam
+    const double texels = std::max(glm::length(a_to - a_from), glm::length(b_to - b_from)) * size;
+    const int n = std::clamp(static_cast<int>(std::ceil(texels)), 2, 256);
+    for (int s = 0; s < n; ++s) {
+      const double t = (s + 0.5) / n;
+      points.push_back({a_from + t * (a_to - a_from), b_from + t * (b_to - b_from),
+                        from + t * (to - from), mesh.face_handle(h0), mesh.from_vertex_handle(h0),
+                        mesh.to_vertex_handle(h0)});
+    }
+  }
+  return points;
+}
+
+/// Per face, per coordinate: |grad_uv p_k| / size, object units per texel.
+std::vector<glm::dvec3> face_stretch(const TriMesh& mesh, int size) {
+  std::vector<glm::dvec3> stretch(mesh.n_faces(), glm::dvec3(0.0));
+  for (const auto fh : mesh.faces()) {
+    const FaceTangents t = face_tangents(mesh, fh);
+    if (t.degenerate_uvs) continue;
+    stretch[static_cast<std::size_t>(fh.idx())] =
+        glm::sqrt(t.dp_du * t.dp_du + t.dp_dv * t.dp_dv) / static_cast<double>(size);
+  }
+  return stretch;
+}
+
+glm::dvec3 bounding_box_size(const TriMesh& mesh, glm::dvec3& lo) {
+  lo = glm::dvec3(std::numeric_limits<double>::infinity());
+  glm::dvec3 hi = -lo;
+  for (const auto vh : mesh.vertices()) {
+    lo = glm::min(lo, to_glm(mesh.point(vh)));
+    hi = glm::max(hi, to_glm(mesh.point(vh)));
+  }
+  return hi - lo;
+}
+
+/// Bakes the position field and checks every seam point against the bound above.
+void expect_position_seams_within_bound(const SurfaceMesh& mesh, int size) {
+  glm::dvec3 lo;
+  const glm::dvec3 range = bounding_box_size(mesh.mesh, lo);
+  const SeamPositionField field(lo, lo + range);
+  const AtlasBake bake = bake_atlas(field, mesh, {.size = size}, 2, core::Progress::silent());
+  const Image color(bake.set.basecolor);
+  const std::vector<SeamPoint> points = seam_points(mesh.mesh, size);
+  ASSERT_GT(points.size(), 100u);
+  const std::vector<glm::dvec3> stretch = face_stretch(mesh.mesh, size);
+  double worst_ratio = 0.0;  // largest difference / bound, for the record
+  for (const SeamPoint& p : points) {
+    glm::dvec3 s(0.0);
+    for (const auto vh : {p.from, p.to}) {
+      for (const auto fh : mesh.mesh.vf_range(vh)) {
+        s = glm::max(s, stretch[static_cast<std::size_t>(fh.idx())]);
+      }
+    }
+    const glm::dvec3 bound = 4.0 * std::sqrt(2.0) * s / range + 1e-5;
+    const glm::dvec3 difference(glm::abs(color.bilinear(p.uv_a) - color.bilinear(p.uv_b)));
+    for (int k = 0; k < 3; ++k) {
+      ASSERT_LE(difference[k], bound[k]) << "channel " << k << " at uv " << p.uv_a.x << ","
+                                         << p.uv_a.y << " / " << p.uv_b.x << "," << p.uv_b.y;
+      worst_ratio = std::max(worst_ratio, difference[k] / bound[k]);
+    }
+  }
+  ::testing::Test::RecordProperty("worst_difference_over_bound", std::to_string(worst_ratio));
+}
+
+TEST(SeamAgreement, TorusPositionFieldAgreesWithinTheInterpolationBound) {
+  expect_position_seams_within_bound(build_surface_mesh(make_torus(24, 12)), 256);
+}
+
+TEST(SeamAgreement, SpherePositionFieldAgreesWithinTheInterpolationBound) {
+  expect_position_seams_within_bound(build_surface_mesh(make_uv_sphere(12, 24)), 256);
+}
+
+#define REQUIRE_SHARED_MESHES()                                                                  \
+  if (!std::filesystem::is_directory(testing::shared_meshes_dir())) {                            \
+    GTEST_SKIP() << "no shared test data at " << testing::shared_meshes_dir() << " (CI has it)"; \
+  }
+
+SurfaceMesh spot() {
+  return import_mesh(testing::shared_meshes_dir() / "spot.obj");
+}
+
+TEST(SeamAgreement, SpotPositionFieldAgreesWithinTheInterpolationBound) {
+  REQUIRE_SHARED_MESHES();
+  expect_position_seams_within_bound(spot(), 1024);
+}
+
+/// How much larger the mean lookup error at seams may be than inside the charts. Measured on
+/// spot at 1024^2: 1.8 at full size, 1.15 at MIP level 2; baking without the evaluated border
+/// gives 5.3 at full size, leaving the gutters black 5.7 at MIP level 2.
+constexpr double kSeamToInteriorErrorRatio = 2.5;
+
+double max_channel(const glm::vec3& v) {
+  return double{std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)})};
+}
+
+/// The baker's footprint of a face: sqrt(3D area / uv area) / size.
+float face_footprint(const TriMesh& mesh, TriMesh::FaceHandle fh, int size) {
+  const FaceTangents t = face_tangents(mesh, fh);
+  return static_cast<float>(std::sqrt(glm::length(glm::cross(t.dp_du, t.dp_dv))) / size);
+}
+
+std::vector<glm::vec3> colors_at(const core::Field& field,
+                                 const std::vector<core::SurfaceSample>& samples) {
+  std::vector<core::FieldSample> out(samples.size());
+  field.evaluate(samples, out);
+  std::vector<glm::vec3> colors;
+  for (const core::FieldSample& o : out) colors.push_back(o.color);
+  return colors;
+}
+
+/// Mean over faces of |bilinear lookup - field| at one pseudo-random point inside each face,
+/// the field evaluated with `footprint_scale` times the face's footprint.
+double mean_interior_error(const core::Field& field, const TriMesh& mesh, const Image& map,
+                           int size, double footprint_scale) {
+  std::vector<core::SurfaceSample> samples;
+  std::vector<glm::dvec2> uvs;
+  std::uint32_t state = 12345;
+  const auto random = [&state] {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<double>(state >> 8) / 16777216.0;
+  };
+  for (const auto fh : mesh.faces()) {
+    glm::dvec3 p[3];
+    glm::dvec2 uv[3];
+    int k = 0;
+    for (const auto heh : mesh.fh_range(fh)) {
+      p[k] = to_glm(mesh.point(mesh.to_vertex_handle(heh)));
+      uv[k] = to_glm(mesh.texcoord2D(heh));
+      ++k;
+    }
+    double r1 = random(), r2 = random();
+    if (r1 + r2 > 1.0) {
+      r1 = 1.0 - r1;
+      r2 = 1.0 - r2;
+    }
+    core::SurfaceSample s;
+    s.position = p[0] + r1 * (p[1] - p[0]) + r2 * (p[2] - p[0]);
+    s.footprint = static_cast<float>(footprint_scale) * face_footprint(mesh, fh, size);
+    samples.push_back(s);
+    uvs.push_back(uv[0] + r1 * (uv[1] - uv[0]) + r2 * (uv[2] - uv[0]));
+  }
+  const std::vector<glm::vec3> truth = colors_at(field, samples);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < uvs.size(); ++i) sum += max_channel(map.bilinear(uvs[i]) - truth[i]);
+  return sum / static_cast<double>(uvs.size());
+}
+
+/// Mean over seam points of |lookup - field| on both sides, the field evaluated with
+/// `footprint_scale` times the footprint of face A.
+double mean_seam_error(const core::Field& field, const TriMesh& mesh,
+                       const std::vector<SeamPoint>& points, const Image& map, int size,
+                       double footprint_scale) {
+  std::vector<core::SurfaceSample> samples;
+  for (const SeamPoint& p : points) {
+    core::SurfaceSample s;
+    s.position = p.position;
+    s.footprint = static_cast<float>(footprint_scale) * face_footprint(mesh, p.face_a, size);
+    samples.push_back(s);
+  }
+  const std::vector<glm::vec3> truth = colors_at(field, samples);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    sum += 0.5 * (max_channel(map.bilinear(points[i].uv_a) - truth[i]) +
+                  max_channel(map.bilinear(points[i].uv_b) - truth[i]));
+  }
+  return sum / static_cast<double>(points.size());
+}
+
+/// Bakes marble and compares seams with the interior, at full size and MIP level 2 (where
+/// the reference is the field band-limited to a 4-texel footprint).
+void expect_marble_seams_invisible(const SurfaceMesh& mesh, int size) {
+  const auto marble = procedural::make_solid("marble", {}, {});
+  const AtlasBake bake = bake_atlas(*marble, mesh, {.size = size}, 2, core::Progress::silent());
+  const std::vector<SeamPoint> points = seam_points(mesh.mesh, size);
+  ASSERT_GT(points.size(), 100u);
+  const Image level0(bake.set.basecolor);
+  const Image level2 = level0.downsampled(2);
+  for (const auto& [level, map] : {std::pair{0, &level0}, std::pair{2, &level2}}) {
+    const double scale = static_cast<double>(1 << level);
+    const double seam = mean_seam_error(*marble, mesh.mesh, points, *map, size, scale);
+    const double interior = mean_interior_error(*marble, mesh.mesh, *map, size, scale);
+    const std::string suffix = "_level" + std::to_string(level);
+    ::testing::Test::RecordProperty("seam_error" + suffix, std::to_string(seam));
+    ::testing::Test::RecordProperty("interior_error" + suffix, std::to_string(interior));
+    EXPECT_LE(seam, kSeamToInteriorErrorRatio * interior) << "MIP level " << level;
+  }
+}
+
+TEST(SeamAgreement, SphereMarbleSeamsMatchTheInteriorAtFullSizeAndMipLevel2) {
+  expect_marble_seams_invisible(build_surface_mesh(make_uv_sphere(16, 32)), 512);
+}
+
+TEST(SeamAgreement, SpotMarbleSeamsMatchTheInteriorAtFullSizeAndMipLevel2) {
+  REQUIRE_SHARED_MESHES();
+  expect_marble_seams_invisible(spot(), 1024);
+}
+
+}  // namespace
+}  // namespace texgen::surfaces
