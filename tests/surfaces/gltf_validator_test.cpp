@@ -1,0 +1,152 @@
+// The Khronos glTF-Validator (npm package gltf-validator, installed by scripts/setup.sh into
+// tests/tools/gltf-validator) finds no error and no warning in our glTF exports, with their
+// .bin and texture PNGs loaded. Missing node or validator is a failure, never a skip.
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include <OpenImageIO/imagebufalgo.h>
+
+#include "surfaces_test_support.hpp"
+#include "texgen/core/texture_set.hpp"
+#include "texgen/surfaces/displaced_mesh.hpp"
+#include "texgen/surfaces/mesh_export.hpp"
+#include "texgen/surfaces/mesh_generators.hpp"
+
+namespace texgen::surfaces {
+namespace {
+
+using testing::ScratchDir;
+
+const std::filesystem::path kValidatorDir =
+    std::filesystem::path(TEXGEN_SOURCE_DIR) / "tests" / "tools" / "gltf-validator";
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;
+};
+
+CommandResult run(const std::string& command) {
+  CommandResult result;
+  std::FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return result;
+  std::array<char, 4096> buffer;
+  std::size_t n;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) {
+    result.output.append(buffer.data(), n);
+  }
+  const int status = ::pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+std::string quoted(const std::filesystem::path& path) {
+  return "'" + path.string() + "'";
+}
+
+/// Fails the test (with what to do) unless node and the validator package are installed.
+::testing::AssertionResult validator_installed() {
+  if (run("node --version").exit_code != 0) {
+    return ::testing::AssertionFailure()
+           << "node is not installed: run scripts/setup.sh (installs nodejs, npm and the "
+              "glTF-Validator)";
+  }
+  if (!std::filesystem::exists(kValidatorDir / "node_modules" / "gltf-validator")) {
+    return ::testing::AssertionFailure()
+           << "the glTF-Validator is not installed in " << kValidatorDir
+           << ": run scripts/setup.sh (npm ci --prefix tests/tools/gltf-validator)";
+  }
+  return ::testing::AssertionSuccess();
+}
+
+core::TextureSet small_texture_set(const std::string& name) {
+  core::TextureSet set;
+  set.name = name;
+  const int n = 16;
+  set.basecolor = OIIO::ImageBuf(OIIO::ImageSpec(n, n, 3, OIIO::TypeDesc::FLOAT));
+  set.height = OIIO::ImageBuf(OIIO::ImageSpec(n, n, 1, OIIO::TypeDesc::FLOAT));
+  set.normal = OIIO::ImageBuf(OIIO::ImageSpec(n, n, 3, OIIO::TypeDesc::FLOAT));
+  const float colour[3] = {0.7f, 0.4f, 0.2f};
+  const float height[1] = {0.0f};
+  const float normal[3] = {0.0f, 0.0f, 1.0f};
+  OIIO::ImageBufAlgo::fill(set.basecolor, colour);
+  OIIO::ImageBufAlgo::fill(set.height, height);
+  OIIO::ImageBufAlgo::fill(set.normal, normal);
+  set.height_amplitude = 0.05f;
+  return set;
+}
+
+struct Counts {
+  int errors = -1, warnings = -1;
+};
+
+/// The validator's summary line for `file` ("<file>: errors N warnings N ...").
+Counts counts_for(const std::string& output, const std::filesystem::path& file) {
+  const std::regex line(
+      std::regex_replace(file.string(), std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") +
+      R"(: errors (\d+) warnings (\d+))");
+  std::smatch match;
+  Counts counts;
+  if (std::regex_search(output, match, line)) {
+    counts.errors = std::stoi(match[1]);
+    counts.warnings = std::stoi(match[2]);
+  }
+  return counts;
+}
+
+TEST(GltfValidator, ExportedMeshesHaveNoErrorsOrWarnings) {
+  ASSERT_TRUE(validator_installed());
+  ScratchDir dir;
+  const core::TextureSet set = small_texture_set("maps");
+  core::write_texture_set(set, dir.path());
+  const MaterialFiles material = material_for_texture_set(set.name, set.height_amplitude);
+
+  std::vector<std::filesystem::path> files;
+  auto add = [&](const std::string& stem, const SurfaceMesh& mesh, const MaterialFiles& m) {
+    write_gltf(mesh, m, dir / (stem + ".gltf"));
+    files.push_back(dir / (stem + ".gltf"));
+  };
+  add("sphere", build_surface_mesh(make_uv_sphere(12, 24)), material);
+  add("torus", build_surface_mesh(make_torus(24, 12)), material);
+  add("cube", build_surface_mesh(make_cube()), material);
+  RawMesh plain = make_uv_sphere(6, 8);
+  plain.corner_uvs.clear();
+  add("no_uvs", build_surface_mesh(plain), MaterialFiles{});
+  // A refined, displaced mesh too (new vertices, interpolated uvs and normals).
+  OIIO::ImageBuf bumps(OIIO::ImageSpec(32, 32, 1, OIIO::TypeDesc::FLOAT));
+  OIIO::ImageBufAlgo::noise(bumps, "uniform", 0.0f, 0.05f, true, 7);
+  add("displaced", displace_mesh(build_surface_mesh(make_uv_sphere(8, 16)), bumps), material);
+
+  std::string command = "node " + quoted(kValidatorDir / "validate.js");
+  for (const auto& file : files) command += " " + quoted(file);
+  const CommandResult result = run(command);
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  for (const auto& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    const Counts counts = counts_for(result.output, file);
+    EXPECT_EQ(counts.errors, 0) << result.output;
+    EXPECT_EQ(counts.warnings, 0) << result.output;
+  }
+}
+
+TEST(GltfValidator, ReportsErrorsInABrokenFile) {
+  ASSERT_TRUE(validator_installed());
+  ScratchDir dir;
+  write_gltf(build_surface_mesh(make_cube()), MaterialFiles{}, dir / "cube.gltf");
+  std::filesystem::resize_file(dir / "cube.bin", 16);  // truncate the buffer
+  const CommandResult result =
+      run("node " + quoted(kValidatorDir / "validate.js") + " " + quoted(dir / "cube.gltf"));
+  EXPECT_EQ(result.exit_code, 1) << result.output;
+  EXPECT_GT(counts_for(result.output, dir / "cube.gltf").errors, 0) << result.output;
+}
+
+}  // namespace
+}  // namespace texgen::surfaces
