@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "bench_mesh_command.hpp"
 #include "bench_noise_command.hpp"
 #include "global_options.hpp"
 
@@ -11,6 +12,7 @@ void register_bench(CLI::App& app, const GlobalOptions& global) {
   CLI::App* bench = app.add_subcommand("bench", "Benchmarks: speed, and speed against accuracy");
   bench->require_subcommand(1);
   register_bench_noise(*bench, global);
+  register_bench_mesh(*bench, global);
 }
 
 }  // namespace texgen::cli

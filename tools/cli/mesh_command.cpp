@@ -1,5 +1,6 @@
-// `texgen mesh`: meshes in, (later) textured meshes out. For now `texgen mesh info FILE`
-// prints a mesh's counts, topology and defects, as aligned text or `--json`.
+// `texgen mesh`: meshes in, textured meshes out. `texgen mesh [FILE] --texture solid:NAME
+// -o DIR` writes the mesh (OBJ + MTL, glTF or PLY) with its texture set; `texgen mesh info
+// FILE` prints a mesh's counts, topology and defects, as aligned text or `--json`.
 
 #include <iomanip>
 #include <iostream>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "global_options.hpp"
+#include "mesh_texture_command.hpp"
 #include "texgen/surfaces/mesh_import.hpp"
 #include "texgen/surfaces/mesh_info.hpp"
 
@@ -111,9 +113,12 @@ void run_info(const MeshInfoRequest& request) {
 }  // namespace
 
 void register_mesh(CLI::App& app, const GlobalOptions& global) {
-  (void)global;  // inspection is quick and single-threaded
-  auto* mesh = app.add_subcommand("mesh", "Inspect meshes (and, later, texture them)");
-  mesh->require_subcommand(1);
+  auto* mesh = app.add_subcommand(
+      "mesh",
+      "Texture a mesh: repair, UV atlas, bake a texture set, displace, export (OBJ+MTL, glTF, "
+      "PLY); or inspect one with `texgen mesh info FILE`");
+  mesh->require_subcommand(0, 1);
+  register_mesh_texture(*mesh, global);
 
   auto request = std::make_shared<MeshInfoRequest>();
   auto* info = mesh->add_subcommand(

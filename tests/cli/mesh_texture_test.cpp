@@ -1,0 +1,107 @@
+// `texgen mesh [FILE] --texture solid:NAME ... -o DIR`: a textured mesh and its texture set
+// land together; bad input gives one line naming the file or option, a non-zero exit and
+// nothing written.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli_test_support.hpp"
+
+namespace texgen::cli {
+namespace {
+
+using testing::Sandbox;
+
+/// A closed octahedron as OFF (no uvs, so the atlas is built).
+const char* kOctahedron =
+    "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
+    "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n";
+
+void expect_one_line_error(const testing::RunResult& result, const std::string& names) {
+  EXPECT_NE(result.exit_code, 0);
+  const std::vector<std::string> lines = result.error_lines();
+  ASSERT_EQ(lines.size(), 1u) << "stderr:\n" << result.err;
+  EXPECT_EQ(lines.front().rfind("texgen: ", 0), 0u) << lines.front();
+  EXPECT_NE(lines.front().find(names), std::string::npos) << lines.front();
+}
+
+TEST(CliMeshTexture, ObjOutputHasMeshMaterialAndEveryMap) {
+  Sandbox sandbox;
+  sandbox.write_file("octa.off", kOctahedron);
+  const testing::RunResult result =
+      sandbox.run("-q mesh octa.off --texture solid:marble --size 64 -o out");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const std::filesystem::path out = sandbox.work() / "out";
+  for (const char* file : {"octa.obj", "octa.mtl", "octa.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / file)) << file;
+  }
+  for (const std::string& suffix : testing::map_suffixes()) {
+    EXPECT_TRUE(std::filesystem::exists(out / ("octa" + suffix))) << suffix;
+  }
+  const std::string mtl = testing::read_text(out / "octa.mtl");
+  EXPECT_NE(mtl.find("map_Kd octa_basecolor.png"), std::string::npos) << mtl;
+  const nlohmann::json manifest = testing::read_json(out / "octa.json");
+  EXPECT_EQ(manifest.at("generator"), "solid:marble");
+  EXPECT_EQ(manifest.at("atlas").at("flipped_triangles"), 0);
+  EXPECT_TRUE(manifest.contains("object_frame"));
+  EXPECT_EQ(testing::decode(out / "octa_basecolor.png").spec.width, 64);
+}
+
+TEST(CliMeshTexture, DefaultMeshWithGltfAndPly) {
+  for (const char* format : {"gltf", "ply"}) {
+    Sandbox sandbox;
+    const testing::RunResult result = sandbox.run(
+        std::string("-q mesh --texture solid:granite --size 32 --format ") + format + " -o out");
+    ASSERT_EQ(result.exit_code, 0) << format << ": " << result.err;
+    bool found = false;
+    for (const auto& entry : std::filesystem::directory_iterator(sandbox.work() / "out")) {
+      found |= entry.path().extension() == std::string(".") + format;
+    }
+    EXPECT_TRUE(found) << format;
+  }
+}
+
+TEST(CliMeshTexture, DisplaceReportsTheTriangleCountChosen) {
+  Sandbox sandbox;
+  sandbox.write_file("octa.off", kOctahedron);
+  const testing::RunResult result =
+      sandbox.run("mesh octa.off --texture solid:cells --size 64 --displace -o out");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_NE(result.out.find("triangles"), std::string::npos) << result.out;
+  const nlohmann::json manifest = testing::read_json(sandbox.work() / "out" / "octa.json");
+  EXPECT_GE(manifest.at("displacement").at("output_triangles").get<int>(), 8);
+}
+
+TEST(CliMeshTexture, BadInputGivesOneLineAndWritesNothing) {
+  Sandbox sandbox;
+  sandbox.write_file("octa.off", kOctahedron);
+  sandbox.write_file("broken.off", "OFF\n6 8 0\n1 0 0\n");
+  sandbox.write_file("empty.off", "OFF\n0 0 0\n");
+  sandbox.write_file("nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n0 1 0\n3 0 1 2\n");
+  sandbox.write_file("mesh.xyz", "not a mesh\n");
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"mesh missing.obj --texture solid:marble -o out", "missing.obj"},
+      {"mesh mesh.xyz --texture solid:marble -o out", "mesh.xyz"},
+      {"mesh broken.off --texture solid:marble -o out", "broken.off"},
+      {"mesh empty.off --texture solid:marble -o out", "empty.off"},
+      {"mesh nan.off --texture solid:marble -o out", "nan.off"},
+      {"mesh octa.off --texture solid:nope -o out", "nope"},
+      {"mesh octa.off --texture noise:marble -o out", "noise"},
+      {"mesh octa.off --texture solid:marble --size 100000 -o out", "--size"},
+      {"mesh octa.off --texture solid:marble --format fbx -o out", "fbx"},
+      {"mesh octa.off --texture solid:marble --set nope=1 -o out", "nope"},
+  };
+  for (const auto& [arguments, names] : cases) {
+    SCOPED_TRACE(arguments);
+    expect_one_line_error(sandbox.run(arguments), names);
+    EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out")) << arguments;
+  }
+}
+
+}  // namespace
+}  // namespace texgen::cli
