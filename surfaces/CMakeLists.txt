@@ -8,4 +8,4 @@ target_include_directories(texgen_surfaces PUBLIC include PRIVATE src)
 # TinyGLTF is PUBLIC so tests (and later exporters) can write glTF fixtures with it.
 target_link_libraries(texgen_surfaces
   PUBLIC texgen::procedural texgen::core OpenMeshCore glm::glm TinyGLTF::TinyGLTF
-  PRIVATE Eigen3::Eigen TBB::tbb texgen_compile_options)
+  PRIVATE Eigen3::Eigen TBB::tbb embree texgen_compile_options)
