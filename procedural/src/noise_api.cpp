@@ -3,6 +3,8 @@
 
 #include "noise_targets.h"  // must precede hwy includes
 
+#include <bit>
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -43,6 +45,45 @@ detail::PointKernelFn point_kernel(Basis basis) {
   return detail::gradient_point;
 }
 
+template <class T>
+bool same_bits(T a, T b) {
+  if constexpr (sizeof(T) == 8) {
+    return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+  } else {
+    return std::bit_cast<std::uint32_t>(a) == std::bit_cast<std::uint32_t>(b);
+  }
+}
+
+// A new field in NoiseSpec must be compared in same_spec() too, or the plan cache would hand
+// out a stale plan: this assertion fails when the layout changes.
+static_assert(sizeof(NoiseSpec) == 112, "NoiseSpec changed: update same_spec()");
+
+/// Whether a and b define the same noise, bit for bit (so 0.0 and -0.0, which may plan
+/// differently, are different specs).
+bool same_spec(const NoiseSpec& a, const NoiseSpec& b) {
+  const BasisParams& p = a.basis;
+  const BasisParams& q = b.basis;
+  const FractalParams& f = a.fractal;
+  const FractalParams& g = b.fractal;
+  return p.kind == q.kind && p.dimensions == q.dimensions && p.seed == q.seed &&
+         p.period == q.period && p.distance == q.distance && p.feature == q.feature &&
+         same_bits(p.jitter, q.jitter) && f.kind == g.kind && same_bits(f.frequency, g.frequency) &&
+         same_bits(f.octaves, g.octaves) && same_bits(f.lacunarity, g.lacunarity) &&
+         same_bits(f.gain, g.gain) && same_bits(f.ridge_offset, g.ridge_offset) &&
+         same_bits(a.warp.amplitude, b.warp.amplitude) &&
+         same_bits(a.warp.frequency, b.warp.frequency) && same_bits(a.warp.octaves, b.warp.octaves);
+}
+
+/// The free functions plan their spec once per thread and reuse the plan while callers pass
+/// the same spec (the usual loop over batches), instead of validating and planning per call.
+const Noise& planned(const NoiseSpec& spec) {
+  thread_local std::unique_ptr<Noise> cached;
+  if (!cached || !same_spec(cached->spec(), spec)) {
+    cached = std::make_unique<Noise>(spec);  // throws on an invalid spec, keeping the old one
+  }
+  return *cached;
+}
+
 }  // namespace
 
 Noise::Noise(const NoiseSpec& spec)
@@ -69,11 +110,11 @@ NoiseSample Noise::evaluate(const glm::dvec4& position, float footprint) const {
 }
 
 void evaluate(const NoiseSpec& spec, const PointBatch& points, const SampleBatch& out) {
-  Noise(spec).evaluate(points, out);
+  planned(spec).evaluate(points, out);
 }
 
 NoiseSample evaluate(const NoiseSpec& spec, const glm::dvec4& position, float footprint) {
-  return Noise(spec).evaluate(position, footprint);
+  return planned(spec).evaluate(position, footprint);
 }
 
 std::string active_simd_target() {

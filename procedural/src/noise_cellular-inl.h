@@ -25,10 +25,11 @@ struct AxisNeighbours {
 
 template <class DF>
 HWY_INLINE AxisNeighbours<DF> SplitAxisNeighbours(DF df, VD<DF> q_lo, VD<DF> q_hi, int axis,
-                                                  double period, double inv_period,
-                                                  std::uint32_t base) {
+                                                  bool periodic, const OctaveLanes<DF>& octave) {
   const DD<DF> dd;
   const DU<DF> du;
+  const auto a = static_cast<std::size_t>(axis);
+  const VU<DF> base = AxisBase(df, octave, axis);
   const auto prime_low = kPrimeLow[static_cast<std::size_t>(axis)];
   const auto prime_high = kPrimeHigh[static_cast<std::size_t>(axis)];
   const auto f_lo = FloorExact(q_lo);
@@ -36,7 +37,7 @@ HWY_INLINE AxisNeighbours<DF> SplitAxisNeighbours(DF df, VD<DF> q_lo, VD<DF> q_h
   AxisNeighbours<DF> out;
   out.t = DemoteHalves(df, hn::Sub(q_lo, f_lo), hn::Sub(q_hi, f_hi));
   VU<DF> low, high;
-  if (period == 0.0) {
+  if (!periodic) {
     IndexWords(df, f_lo, f_hi, low, high);
     const auto key = KeyOf(df, low, high, prime_low, prime_high, base);
     const auto carry = hn::Eq(low, hn::Set(du, 0xFFFFFFFFu));
@@ -48,16 +49,17 @@ HWY_INLINE AxisNeighbours<DF> SplitAxisNeighbours(DF df, VD<DF> q_lo, VD<DF> q_h
                          hn::IfThenElseZero(borrow, hn::Set(du, prime_high)));
     return out;
   }
-  const auto p = hn::Set(dd, period);
+  const auto p_lo = octave.period_lo[a];
+  const auto p_hi = octave.period_hi[a];
   const auto one = hn::Set(dd, 1.0);
-  const VD<DF> w_lo = WrapIndex(df, f_lo, period, inv_period);
-  const VD<DF> w_hi = WrapIndex(df, f_hi, period, inv_period);
+  const VD<DF> w_lo = WrapIndex(df, f_lo, p_lo, octave.inv_period_lo[a]);
+  const VD<DF> w_hi = WrapIndex(df, f_hi, p_hi, octave.inv_period_hi[a]);
   const VD<DF> index_lo[3] = {
-      hn::IfThenElse(hn::Eq(w_lo, hn::Zero(dd)), hn::Sub(p, one), hn::Sub(w_lo, one)), w_lo,
-      hn::IfThenElse(hn::Ge(hn::Add(w_lo, one), p), hn::Zero(dd), hn::Add(w_lo, one))};
+      hn::IfThenElse(hn::Eq(w_lo, hn::Zero(dd)), hn::Sub(p_lo, one), hn::Sub(w_lo, one)), w_lo,
+      hn::IfThenElse(hn::Ge(hn::Add(w_lo, one), p_lo), hn::Zero(dd), hn::Add(w_lo, one))};
   const VD<DF> index_hi[3] = {
-      hn::IfThenElse(hn::Eq(w_hi, hn::Zero(dd)), hn::Sub(p, one), hn::Sub(w_hi, one)), w_hi,
-      hn::IfThenElse(hn::Ge(hn::Add(w_hi, one), p), hn::Zero(dd), hn::Add(w_hi, one))};
+      hn::IfThenElse(hn::Eq(w_hi, hn::Zero(dd)), hn::Sub(p_hi, one), hn::Sub(w_hi, one)), w_hi,
+      hn::IfThenElse(hn::Ge(hn::Add(w_hi, one), p_hi), hn::Zero(dd), hn::Add(w_hi, one))};
   TEXGEN_NOISE_UNROLL
   for (int i = 0; i < 3; ++i) {
     IndexWords(df, index_lo[i], index_hi[i], low, high);
@@ -138,15 +140,14 @@ template <int kDims>
 struct CellularBasis {
   static constexpr int kDimensions = kDims;
 
-  template <bool kGrad, class DF>
-  static HWY_INLINE void Eval(DF df, const FractalPlan& plan, const OctavePlan& octave,
+  template <bool kGrad, bool kPeriodic, class DF>
+  static HWY_INLINE void Eval(DF df, const FractalPlan& plan, const OctaveLanes<DF>& octave,
                               const Positions<DF>& q, VF<DF>& value, VF<DF>* grad) {
     AxisNeighbours<DF> axes[kDims];
     TEXGEN_NOISE_UNROLL
     for (int a = 0; a < kDims; ++a) {
-      const auto axis = static_cast<std::size_t>(a);
-      axes[a] = SplitAxisNeighbours(df, q.lo[a], q.hi[a], a, octave.period[axis],
-                                    octave.inv_period[axis], a == 0 ? octave.key : 0u);
+      const bool periodic = kPeriodic && plan.periodic_axis[static_cast<std::size_t>(a)];
+      axes[a] = SplitAxisNeighbours(df, q.lo[a], q.hi[a], a, periodic, octave);
     }
     const auto far = hn::Set(df, 1e30f);
     auto f1 = far;

@@ -1,5 +1,5 @@
-// Internal: the batch and single-point drivers around EvaluateNoise: blocks of N lanes, padded
-// tails, and the 4-lane single point. Per-target header.
+// Internal: the batch driver around EvaluateNoise: blocks of N lanes and padded tails.
+// Per-target header.
 
 #if defined(TEXGEN_NOISE_DRIVER_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef TEXGEN_NOISE_DRIVER_INL_H_
@@ -68,7 +68,8 @@ HWY_INLINE void StoreLanes(DF df, VF<DF> v, float* dst, std::size_t count) {
   std::copy_n(buffer, count, dst);
 }
 
-template <class Basis, bool kGrad>
+/// kPlain: no footprint and no periodic axis (see FractalSum).
+template <class Basis, bool kGrad, bool kPlain>
 void BatchLoop(const NoisePlan& plan, const PointBatch& points, const SampleBatch& out) {
   constexpr int kDims = Basis::kDimensions;
   using DF = hn::ScalableTag<float>;
@@ -81,7 +82,7 @@ void BatchLoop(const NoisePlan& plan, const PointBatch& points, const SampleBatc
     LoadBlock(df, points, kDims, first, p, footprint);
     VF<DF> value;
     VF<DF> grad[kDims];
-    EvaluateNoise<Basis, kGrad>(df, plan, p, footprint, band_limited, value, grad);
+    EvaluateNoise<Basis, kGrad, kPlain>(df, plan, p, footprint, band_limited, value, grad);
     const std::size_t count = std::min(n, points.count - first);
     if (out.value) StoreLanes(df, value, out.value + first, count);
     if constexpr (kGrad) {
@@ -100,27 +101,13 @@ void BatchLoop(const NoisePlan& plan, const PointBatch& points, const SampleBatc
   }
 }
 
-template <class Basis, bool kGrad>
-void PointKernel(const NoisePlan& plan, const double* position, float footprint, NoiseSample* out) {
-  constexpr int kDims = Basis::kDimensions;
-  using DF = hn::CappedTag<float, 4>;
-  const DF df;
-  const DD<DF> dd;
-  Positions<DF> p;
-  for (int a = 0; a < kDims; ++a) {
-    p.lo[a] = hn::Set(dd, position[a]);
-    p.hi[a] = p.lo[a];
+/// Whether any fractal sum of the plan wraps.
+inline bool AnyPeriodic(const NoisePlan& plan) {
+  bool periodic = plan.main.periodic;
+  if (plan.warped) {
+    for (const FractalPlan& w : plan.warp) periodic = periodic || w.periodic;
   }
-  VF<DF> value;
-  VF<DF> grad[kDims];
-  // A non-zero footprint takes the band-limited path; footprint 0 gives the same bits either
-  // way (every weight is exactly 1), so the batch API with a null footprint agrees too.
-  EvaluateNoise<Basis, kGrad>(df, plan, p, hn::Set(df, footprint), footprint != 0.0f, value, grad);
-  out->value = hn::GetLane(value);
-  out->gradient = glm::vec4(0.0f);
-  if constexpr (kGrad) {
-    for (int a = 0; a < kDims; ++a) out->gradient[a] = hn::GetLane(grad[a]);
-  }
+  return periodic;
 }
 
 /// Runs the value or value+gradient batch loop, whichever `out` asks for.
@@ -128,11 +115,13 @@ template <class Basis>
 HWY_INLINE void RunBatch(const NoisePlan& plan, const PointBatch& points, const SampleBatch& out) {
   const bool gradient = std::any_of(out.gradient.begin(), out.gradient.end(),
                                     [](const float* g) { return g != nullptr; });
+  const bool plain = points.footprint == nullptr && !AnyPeriodic(plan);
   if (gradient) {
-    BatchLoop<Basis, true>(plan, points, out);
-  } else {
-    BatchLoop<Basis, false>(plan, points, out);
+    return plain ? BatchLoop<Basis, true, true>(plan, points, out)
+                 : BatchLoop<Basis, true, false>(plan, points, out);
   }
+  return plain ? BatchLoop<Basis, false, true>(plan, points, out)
+               : BatchLoop<Basis, false, false>(plan, points, out);
 }
 
 }  // namespace texgen::procedural::detail::HWY_NAMESPACE

@@ -8,6 +8,10 @@
 #define TEXGEN_NOISE_FRACTAL_INL_H_
 #endif
 
+#include <bit>
+#include <cstdint>
+
+#include "noise_octaves-inl.h"
 #include "noise_plan.h"
 #include "noise_simd-inl.h"
 
@@ -26,21 +30,42 @@ HWY_INLINE VF<DF> BandWeight(DF df, VF<DF> fw) {
   return hn::Sub(hn::Set(df, 1.0f), smooth);
 }
 
+/// One octave's term of the fractal sum from the basis value n: n, |n| or the ridge
+/// (offset - |n|)^2, minus the term's mean; `dscale` receives d term / d n.
+template <class DF>
+HWY_INLINE VF<DF> OctaveTerm(DF df, const FractalPlan& plan, VF<DF> n, VF<DF>& dscale) {
+  const auto sign_bit = hn::SignBit(df);
+  VF<DF> term = n;
+  dscale = hn::Set(df, 1.0f);
+  if (plan.kind == Fractal::turbulence) {
+    term = hn::Abs(n);
+    dscale = hn::Or(dscale, hn::And(n, sign_bit));  // sign(n)
+  } else if (plan.kind == Fractal::ridged) {
+    const auto ridge = hn::Sub(hn::Set(df, plan.ridge_offset), hn::Abs(n));
+    term = hn::Mul(ridge, ridge);
+    // d/dn (offset - |n|)^2 = -2 (offset - |n|) sign(n)
+    dscale = hn::Xor(hn::Mul(hn::Set(df, -2.0f), ridge), hn::And(n, sign_bit));
+  }
+  // term - (+0) is term bit for bit (also -0 and NaN): skip it for zero-mean terms.
+  if (std::bit_cast<std::uint32_t>(plan.term_mean) == 0u) return term;
+  return hn::Sub(term, hn::Set(df, plan.term_mean));
+}
+
 /// One fractal sum of Basis at positions p (position units). Octaves faded out by the
 /// footprint contribute the mean of their term; octaves whose weight is 0 in every lane are
 /// skipped (frequencies grow, so all later ones are skipped too). Every lane's bits depend on
-/// that lane only.
-template <class Basis, bool kGrad, class DF>
+/// that lane only. kPlain: known at compile time that there is no footprint and no axis wraps
+/// (the common case, compiled without those branches).
+template <class Basis, bool kGrad, bool kPlain, class DF>
 HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& p, VF<DF> footprint,
-                           bool band_limited, VF<DF>& value, VF<DF>* grad) {
+                           bool band_limited_at_run_time, VF<DF>& value, VF<DF>* grad) {
   constexpr int kDims = Basis::kDimensions;
+  const bool band_limited = !kPlain && band_limited_at_run_time;
   const DD<DF> dd;
   auto sum = hn::Zero(df);
   VF<DF> gsum[kDims];
   TEXGEN_NOISE_UNROLL
   for (int a = 0; a < kDims; ++a) gsum[a] = hn::Zero(df);
-  const auto mean = hn::Set(df, plan.term_mean);
-  const auto sign_bit = hn::SignBit(df);
 
   for (int k = 0; k < plan.octave_count; ++k) {
     const OctavePlan& octave = plan.octaves[static_cast<std::size_t>(k)];
@@ -62,21 +87,11 @@ HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& 
     }
     VF<DF> n = hn::Zero(df);
     VF<DF> dn[kDims];
-    Basis::template Eval<kGrad>(df, plan, octave, q, n, dn);
+    Basis::template Eval<kGrad, !kPlain>(df, plan, BroadcastOctave<!kPlain>(df, plan, octave), q, n,
+                                         dn);
 
-    // term(n) and the factor d term / d n (as a sign flip and scale of dn).
-    VF<DF> term = n;
-    VF<DF> dscale = hn::Set(df, 1.0f);
-    if (plan.kind == Fractal::turbulence) {
-      term = hn::Abs(n);
-      dscale = hn::Or(dscale, hn::And(n, sign_bit));  // sign(n)
-    } else if (plan.kind == Fractal::ridged) {
-      const auto ridge = hn::Sub(hn::Set(df, plan.ridge_offset), hn::Abs(n));
-      term = hn::Mul(ridge, ridge);
-      // d/dn (offset - |n|)^2 = -2 (offset - |n|) sign(n)
-      dscale = hn::Xor(hn::Mul(hn::Set(df, -2.0f), ridge), hn::And(n, sign_bit));
-    }
-    const auto contribution = hn::Mul(amplitude, hn::Sub(term, mean));
+    VF<DF> dscale;
+    const auto contribution = hn::Mul(amplitude, OctaveTerm(df, plan, n, dscale));
     // Without a footprint every lane is active: skip the selects (same bits).
     sum = band_limited ? hn::IfThenElse(active, hn::Add(sum, contribution), sum)
                        : hn::Add(sum, contribution);
@@ -99,12 +114,12 @@ HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& 
 
 /// The whole noise: optional domain warp p' = p + a W(p), then the fractal sum at p'.
 /// Gradient by the chain rule: grad = (I + a J_W)^T grad f(p').
-template <class Basis, bool kGrad, class DF>
+template <class Basis, bool kGrad, bool kPlain, class DF>
 HWY_INLINE void EvaluateNoise(DF df, const NoisePlan& plan, Positions<DF> p, VF<DF> footprint,
                               bool band_limited, VF<DF>& value, VF<DF>* grad) {
   constexpr int kDims = Basis::kDimensions;
   if (!plan.warped) {
-    FractalSum<Basis, kGrad>(df, plan.main, p, footprint, band_limited, value, grad);
+    FractalSum<Basis, kGrad, kPlain>(df, plan.main, p, footprint, band_limited, value, grad);
     return;
   }
   const DD<DF> dd;
@@ -114,13 +129,13 @@ HWY_INLINE void EvaluateNoise(DF df, const NoisePlan& plan, Positions<DF> p, VF<
   TEXGEN_NOISE_UNROLL
   for (int i = 0; i < kDims; ++i) {
     VF<DF> w;
-    FractalSum<Basis, kGrad>(df, plan.warp[static_cast<std::size_t>(i)], p, footprint, band_limited,
-                             w, jacobian[i]);
+    FractalSum<Basis, kGrad, kPlain>(df, plan.warp[static_cast<std::size_t>(i)], p, footprint,
+                                     band_limited, w, jacobian[i]);
     warped.lo[i] = hn::Add(p.lo[i], hn::Mul(amplitude, PromoteLower(df, w)));
     warped.hi[i] = hn::Add(p.hi[i], hn::Mul(amplitude, PromoteUpper(df, w)));
   }
   VF<DF> g[kDims];
-  FractalSum<Basis, kGrad>(df, plan.main, warped, footprint, band_limited, value, g);
+  FractalSum<Basis, kGrad, kPlain>(df, plan.main, warped, footprint, band_limited, value, g);
   if constexpr (kGrad) {
     const auto a = hn::Set(df, plan.warp_amplitude_f);
     TEXGEN_NOISE_UNROLL

@@ -131,18 +131,9 @@ HWY_INLINE VF<DF> GradientDot(DF df, VU<DF> hash, const VF<DF>* p, VF<DF>* g) {
 template <int kDims>
 inline constexpr float kGradientNoiseScale = kDims == 2 ? 0.65f : (kDims == 3 ? 1.0f : 0.9f);
 
-/// Splits every axis of q into cells; `keys[c]` is the XOR of the axis keys of corner c.
+/// `keys[c]` = the XOR of the axis keys of corner c (bit a of c: the upper face on axis a).
 template <int kDims, class DF>
-HWY_INLINE void LatticeCorners(DF df, const OctavePlan& octave, const Positions<DF>& q, VF<DF>* t,
-                               VU<DF>* keys) {
-  AxisCell<DF> cell[kDims];
-  TEXGEN_NOISE_UNROLL
-  for (int a = 0; a < kDims; ++a) {
-    const auto axis = static_cast<std::size_t>(a);
-    cell[a] = SplitAxis(df, q.lo[a], q.hi[a], a, octave.period[axis], octave.inv_period[axis],
-                        a == 0 ? octave.key : 0u);
-    t[a] = cell[a].t;
-  }
+HWY_INLINE void CornerKeys(const AxisCell<DF>* cell, VU<DF>* keys) {
   keys[0] = cell[0].k0;
   keys[1] = cell[0].k1;
   TEXGEN_NOISE_UNROLL
@@ -156,19 +147,34 @@ HWY_INLINE void LatticeCorners(DF df, const OctavePlan& octave, const Positions<
   }
 }
 
+/// Splits every axis of q into cells; `keys[c]` is the XOR of the axis keys of corner c.
+/// kPeriodic false: no axis wraps (known at compile time).
+template <int kDims, bool kPeriodic, class DF>
+HWY_INLINE void LatticeCorners(DF df, const FractalPlan& plan, const OctaveLanes<DF>& octave,
+                               const Positions<DF>& q, VF<DF>* t, VU<DF>* keys) {
+  AxisCell<DF> cell[kDims];
+  TEXGEN_NOISE_UNROLL
+  for (int a = 0; a < kDims; ++a) {
+    const bool periodic = kPeriodic && plan.periodic_axis[static_cast<std::size_t>(a)];
+    cell[a] = SplitAxis(df, q.lo[a], q.hi[a], a, periodic, octave);
+    t[a] = cell[a].t;
+  }
+  CornerKeys<kDims>(cell, keys);
+}
+
 /// Improved gradient noise, kDims = 2, 3 or 4. Value about [-1, 1]; `grad` (kGrad) is the
 /// derivative with respect to the lattice coordinate q.
 template <int kDims>
 struct GradientBasis {
   static constexpr int kDimensions = kDims;
 
-  template <bool kGrad, class DF>
-  static HWY_INLINE void Eval(DF df, const FractalPlan& /*plan*/, const OctavePlan& octave,
+  template <bool kGrad, bool kPeriodic, class DF>
+  static HWY_INLINE void Eval(DF df, const FractalPlan& plan, const OctaveLanes<DF>& octave,
                               const Positions<DF>& q, VF<DF>& value, VF<DF>* grad) {
     constexpr int kCorners = 1 << kDims;
     VF<DF> t[kDims];
     VU<DF> keys[kCorners];
-    LatticeCorners<kDims>(df, octave, q, t, keys);
+    LatticeCorners<kDims, kPeriodic>(df, plan, octave, q, t, keys);
     VF<DF> offset[2][kDims];
     VF<DF> fade[kDims];
     TEXGEN_NOISE_UNROLL

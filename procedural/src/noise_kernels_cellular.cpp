@@ -10,6 +10,7 @@
 #include "noise_cellular-inl.h"
 #include "noise_driver-inl.h"
 #include "noise_kernels.h"
+#include "noise_point-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace texgen::procedural::detail::HWY_NAMESPACE {
@@ -27,9 +28,9 @@ void CellularPoint(const NoisePlan& plan, const double* position, float footprin
                    NoiseSample* out) {
   switch (plan.main.dimensions) {
     case 2:
-      return PointKernel<CellularBasis<2>, true>(plan, position, footprint, out);
+      return PointKernel<CellularBasis<2>>(plan, position, footprint, out);
     default:
-      return PointKernel<CellularBasis<3>, true>(plan, position, footprint, out);
+      return PointKernel<CellularBasis<3>>(plan, position, footprint, out);
   }
 }
 

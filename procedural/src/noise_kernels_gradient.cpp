@@ -10,6 +10,7 @@
 #include "noise_driver-inl.h"
 #include "noise_gradient-inl.h"
 #include "noise_kernels.h"
+#include "noise_point-inl.h"
 
 HWY_BEFORE_NAMESPACE();
 namespace texgen::procedural::detail::HWY_NAMESPACE {
@@ -29,11 +30,11 @@ void GradientPoint(const NoisePlan& plan, const double* position, float footprin
                    NoiseSample* out) {
   switch (plan.main.dimensions) {
     case 2:
-      return PointKernel<GradientBasis<2>, true>(plan, position, footprint, out);
+      return PointKernel<GradientBasis<2>>(plan, position, footprint, out);
     case 3:
-      return PointKernel<GradientBasis<3>, true>(plan, position, footprint, out);
+      return PointKernel<GradientBasis<3>>(plan, position, footprint, out);
     default:
-      return PointKernel<GradientBasis<4>, true>(plan, position, footprint, out);
+      return PointKernel<GradientBasis<4>>(plan, position, footprint, out);
   }
 }
 

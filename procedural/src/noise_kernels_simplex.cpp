@@ -9,6 +9,7 @@
 
 #include "noise_driver-inl.h"
 #include "noise_kernels.h"
+#include "noise_point-inl.h"
 #include "noise_simplex-inl.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -27,9 +28,9 @@ void SimplexPoint(const NoisePlan& plan, const double* position, float footprint
                   NoiseSample* out) {
   switch (plan.main.dimensions) {
     case 2:
-      return PointKernel<SimplexBasis2, true>(plan, position, footprint, out);
+      return PointKernel<SimplexBasis2>(plan, position, footprint, out);
     default:
-      return PointKernel<SimplexBasis3, true>(plan, position, footprint, out);
+      return PointKernel<SimplexBasis3>(plan, position, footprint, out);
   }
 }
 

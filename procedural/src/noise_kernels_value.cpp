@@ -9,6 +9,7 @@
 
 #include "noise_driver-inl.h"
 #include "noise_kernels.h"
+#include "noise_point-inl.h"
 #include "noise_value-inl.h"
 
 HWY_BEFORE_NAMESPACE();
@@ -26,9 +27,9 @@ void ValueBatch(const NoisePlan& plan, const PointBatch& points, const SampleBat
 void ValuePoint(const NoisePlan& plan, const double* position, float footprint, NoiseSample* out) {
   switch (plan.main.dimensions) {
     case 2:
-      return PointKernel<ValueBasis<2>, true>(plan, position, footprint, out);
+      return PointKernel<ValueBasis<2>>(plan, position, footprint, out);
     default:
-      return PointKernel<ValueBasis<3>, true>(plan, position, footprint, out);
+      return PointKernel<ValueBasis<3>>(plan, position, footprint, out);
   }
 }
 

@@ -9,6 +9,7 @@
 #define TEXGEN_NOISE_LATTICE_INL_H_
 #endif
 
+#include "noise_octaves-inl.h"
 #include "noise_plan.h"
 #include "noise_simd-inl.h"
 
@@ -38,58 +39,82 @@ HWY_INLINE void IndexWords(DF df, VD<DF> f_lo, VD<DF> f_hi, VU<DF>& low, VU<DF>&
 /// key(X) = lo32(X) * P_low + hi32(X) * P_high + base (mod 2^32).
 template <class DF>
 HWY_INLINE VU<DF> KeyOf(DF df, VU<DF> low, VU<DF> high, std::uint32_t prime_low,
-                        std::uint32_t prime_high, std::uint32_t base) {
+                        std::uint32_t prime_high, VU<DF> base) {
   const DU<DF> du;
   (void)df;
   return hn::Add(
-      hn::Add(hn::Mul(low, hn::Set(du, prime_low)), hn::Mul(high, hn::Set(du, prime_high))),
-      hn::Set(du, base));
+      hn::Add(hn::Mul(low, hn::Set(du, prime_low)), hn::Mul(high, hn::Set(du, prime_high))), base);
 }
 
-/// Wraps exact integers into [0, period).
+/// The base key of lattice axis `axis`: the octave's seed key on axis 0, else 0.
 template <class DF>
-HWY_INLINE VD<DF> WrapIndex(DF df, VD<DF> f, double period, double inv_period) {
+HWY_INLINE VU<DF> AxisBase(DF df, const OctaveLanes<DF>& octave, int axis) {
+  (void)df;
+  return axis == 0 ? octave.key : hn::Zero(DU<DF>());
+}
+
+/// key(X + 1) from key(X) and lo32(X): + P_low, + P_high when the low word carries into the
+/// high word.
+template <class DF>
+HWY_INLINE VU<DF> NextKey(DF df, VU<DF> key, VU<DF> low, std::uint32_t prime_low,
+                          std::uint32_t prime_high) {
+  const DU<DF> du;
+  (void)df;
+  const auto carry = hn::Eq(low, hn::Set(du, 0xFFFFFFFFu));
+#if HWY_TARGET <= HWY_AVX3
+  // One masked add with AVX-512 mask registers.
+  const auto next = hn::Add(key, hn::Set(du, prime_low));
+  return hn::IfThenElse(carry, hn::Add(next, hn::Set(du, prime_high)), next);
+#else
+  // Without mask registers a select of two constants and one add is shorter.
+  return hn::Add(
+      key, hn::IfThenElse(carry, hn::Set(du, prime_low + prime_high), hn::Set(du, prime_low)));
+#endif
+}
+
+/// Wraps exact integers into [0, p) (inv_p = 1 / p, rounded).
+template <class DF>
+HWY_INLINE VD<DF> WrapIndex(DF df, VD<DF> f, VD<DF> p, VD<DF> inv_p) {
   const DD<DF> dd;
   (void)df;
-  const auto p = hn::Set(dd, period);
-  auto r = hn::Sub(f, hn::Mul(p, hn::Floor(hn::Mul(f, hn::Set(dd, inv_period)))));
+  auto r = hn::Sub(f, hn::Mul(p, hn::Floor(hn::Mul(f, inv_p))));
   // 1/period is rounded: the quotient may be one off, never more.
   r = hn::IfThenElse(hn::Lt(r, hn::Zero(dd)), hn::Add(r, p), r);
   r = hn::IfThenElse(hn::Ge(r, p), hn::Sub(r, p), r);
   return r;
 }
 
-/// Splits lattice coordinate q (= position * frequency) of one axis.
+/// Splits lattice coordinate q (= position * frequency) of one axis; `periodic`: the axis
+/// wraps with the octave's period.
 template <class DF>
-HWY_INLINE AxisCell<DF> SplitAxis(DF df, VD<DF> q_lo, VD<DF> q_hi, int axis, double period,
-                                  double inv_period, std::uint32_t base) {
+HWY_INLINE AxisCell<DF> SplitAxis(DF df, VD<DF> q_lo, VD<DF> q_hi, int axis, bool periodic,
+                                  const OctaveLanes<DF>& octave) {
   const DD<DF> dd;
-  const DU<DF> du;
-  const std::uint32_t prime_low = kPrimeLow[static_cast<std::size_t>(axis)];
-  const std::uint32_t prime_high = kPrimeHigh[static_cast<std::size_t>(axis)];
+  const auto a = static_cast<std::size_t>(axis);
+  const VU<DF> base = AxisBase(df, octave, axis);
+  const std::uint32_t prime_low = kPrimeLow[a];
+  const std::uint32_t prime_high = kPrimeHigh[a];
   const auto f_lo = FloorExact(q_lo);
   const auto f_hi = FloorExact(q_hi);
   AxisCell<DF> cell;
   // q - floor(q) is exact in double; only the conversion to float rounds.
   cell.t = DemoteHalves(df, hn::Sub(q_lo, f_lo), hn::Sub(q_hi, f_hi));
-  if (period == 0.0) {
+  if (!periodic) {
     VU<DF> low, high;
     IndexWords(df, f_lo, f_hi, low, high);
     cell.k0 = KeyOf(df, low, high, prime_low, prime_high, base);
-    // key(X + 1) = key(X) + P_low, + P_high when the low word carries into the high word.
-    const auto carry = hn::Eq(low, hn::Set(du, 0xFFFFFFFFu));
-    cell.k1 = hn::Add(cell.k0, hn::IfThenElse(carry, hn::Set(du, prime_low + prime_high),
-                                              hn::Set(du, prime_low)));
+    cell.k1 = NextKey(df, cell.k0, low, prime_low, prime_high);
     return cell;
   }
-  const auto w_lo = WrapIndex(df, f_lo, period, inv_period);
-  const auto w_hi = WrapIndex(df, f_hi, period, inv_period);
+  const auto p_lo = octave.period_lo[a];
+  const auto p_hi = octave.period_hi[a];
+  const auto w_lo = WrapIndex(df, f_lo, p_lo, octave.inv_period_lo[a]);
+  const auto w_hi = WrapIndex(df, f_hi, p_hi, octave.inv_period_hi[a]);
   const auto one = hn::Set(dd, 1.0);
-  const auto p = hn::Set(dd, period);
   auto n_lo = hn::Add(w_lo, one);
   auto n_hi = hn::Add(w_hi, one);
-  n_lo = hn::IfThenElse(hn::Ge(n_lo, p), hn::Zero(dd), n_lo);
-  n_hi = hn::IfThenElse(hn::Ge(n_hi, p), hn::Zero(dd), n_hi);
+  n_lo = hn::IfThenElse(hn::Ge(n_lo, p_lo), hn::Zero(dd), n_lo);
+  n_hi = hn::IfThenElse(hn::Ge(n_hi, p_hi), hn::Zero(dd), n_hi);
   VU<DF> low, high;
   IndexWords(df, w_lo, w_hi, low, high);
   cell.k0 = KeyOf(df, low, high, prime_low, prime_high, base);

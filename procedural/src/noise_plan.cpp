@@ -2,6 +2,7 @@
 
 #include "noise_plan.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "noise_moments.h"
@@ -41,6 +42,24 @@ float term_mean(const BasisParams& basis, Fractal kind, double ridge_offset) {
   return 0.0f;
 }
 
+/// Copies plan.octaves into plan.columns; slots past the last octave repeat it, amplitude 0.
+void fill_columns(FractalPlan& plan) {
+  OctaveColumns& c = plan.columns;
+  for (int slot = 0; slot < kOctaveSlots; ++slot) {
+    const int k = std::min(slot, std::max(plan.octave_count - 1, 0));
+    const OctavePlan& octave = plan.octaves[static_cast<std::size_t>(k)];
+    const auto s = static_cast<std::size_t>(slot);
+    c.frequency[s] = octave.frequency;
+    c.frequency_f[s] = octave.frequency_f;
+    c.amplitude[s] = slot < plan.octave_count ? octave.amplitude : 0.0f;
+    c.key[s] = octave.key;
+    for (std::size_t axis = 0; axis < 4; ++axis) {
+      c.period[axis][s] = octave.period[axis];
+      c.inv_period[axis][s] = octave.inv_period[axis];
+    }
+  }
+}
+
 }  // namespace
 
 FractalPlan make_fractal_plan(const BasisParams& basis, Fractal kind, double frequency,
@@ -54,9 +73,11 @@ FractalPlan make_fractal_plan(const BasisParams& basis, Fractal kind, double fre
   plan.feature = basis.feature;
   plan.jitter = basis.jitter;
   plan.ridge_offset = static_cast<float>(ridge_offset);
-  for (int axis = 0; axis < basis.dimensions; ++axis) {
-    plan.periodic = plan.periodic || base_period[static_cast<std::size_t>(axis)] > 0.0;
+  for (std::size_t axis = 0; axis < 4; ++axis) {
+    plan.periodic_axis[axis] = static_cast<int>(axis) < basis.dimensions && base_period[axis] > 0.0;
+    plan.periodic = plan.periodic || plan.periodic_axis[axis];
   }
+  plan.doubling = lacunarity == 2.0;
 
   const bool single = kind == Fractal::none;
   const double whole = single ? 1.0 : std::floor(octaves);
@@ -89,6 +110,7 @@ FractalPlan make_fractal_plan(const BasisParams& basis, Fractal kind, double fre
   } else {
     plan.normalisation = amplitude_sum > 0.0 ? static_cast<float>(1.0 / amplitude_sum) : 0.0f;
   }
+  fill_columns(plan);
   plan.term_mean = term_mean(basis, kind, ridge_offset);
   plan.mean_total = static_cast<float>(static_cast<double>(plan.term_mean) * amplitude_sum);
   return plan;

@@ -43,6 +43,22 @@ struct OctavePlan {
   std::array<double, 4> inv_period{0.0, 0.0, 0.0, 0.0};  ///< 1 / period (0 when aperiodic)
 };
 
+/// Octave slots of OctaveColumns: kMaxOctaves rounded up to a whole number of the widest
+/// single-point vector (16 lanes), so a kernel may load any group of lanes from slot 0 on.
+inline constexpr int kOctaveSlots = 32;
+
+/// The octaves again as structure-of-arrays, for the single-point kernel that evaluates octave
+/// k in lane k. Slots past the last octave repeat it with amplitude 0 (they are computed and
+/// ignored, so they must stay harmless numbers).
+struct OctaveColumns {
+  alignas(64) std::array<double, kOctaveSlots> frequency{};
+  alignas(64) std::array<float, kOctaveSlots> frequency_f{};
+  alignas(64) std::array<float, kOctaveSlots> amplitude{};
+  alignas(64) std::array<std::uint32_t, kOctaveSlots> key{};
+  alignas(64) std::array<std::array<double, kOctaveSlots>, 4> period{};
+  alignas(64) std::array<std::array<double, kOctaveSlots>, 4> inv_period{};
+};
+
 /// One fractal sum of one basis (the main noise or one warp component).
 struct FractalPlan {
   Basis basis = Basis::gradient;
@@ -53,6 +69,12 @@ struct FractalPlan {
   float jitter = 1.0f;
   float ridge_offset = 1.0f;
   bool periodic = false;
+  /// Which axes wrap (the same for every octave: octave k's period is period * lacunarity^k).
+  std::array<bool, 4> periodic_axis{false, false, false, false};
+  /// Lacunarity is exactly 2, so octave k's lattice coordinate is exactly 2^k times octave 0's
+  /// (frequencies double exactly): the batch kernels may derive each octave's lattice split
+  /// from the previous one instead of splitting afresh.
+  bool doubling = false;
   int octave_count = 0;
   /// 1 / (sum of amplitudes), 0 when there is no octave.
   float normalisation = 0.0f;
@@ -61,6 +83,7 @@ struct FractalPlan {
   /// term_mean * sum of amplitudes: added before normalising.
   float mean_total = 0.0f;
   std::array<OctavePlan, kMaxOctaves> octaves{};
+  OctaveColumns columns{};  ///< `octaves` as structure-of-arrays
 };
 
 /// Everything the kernels need for one NoiseSpec.

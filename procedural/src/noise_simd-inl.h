@@ -8,6 +8,8 @@
 #define TEXGEN_NOISE_SIMD_INL_H_
 #endif
 
+#include <type_traits>
+
 #include "hwy/highway.h"
 
 #ifndef TEXGEN_NOISE_UNROLL
@@ -114,6 +116,13 @@ HWY_INLINE VD<DF> PromoteUpper(DF df, VF<DF> v) {
 /// Narrows two double halves to one float vector (round to nearest).
 template <class DF>
 HWY_INLINE VF<DF> DemoteHalves(DF df, VD<DF> lo, VD<DF> hi) {
+#if HWY_TARGET == HWY_AVX3
+  if constexpr (std::is_same_v<DF, hn::Full512<float>>) {
+    // Highway's Combine zero-extends the lower half first: one instruction more per call.
+    const __m256 lower = _mm512_cvtpd_ps(lo.raw);
+    return VF<DF>{_mm512_insertf32x8(_mm512_castps256_ps512(lower), _mm512_cvtpd_ps(hi.raw), 1)};
+  }
+#endif
 #if HWY_TARGET == HWY_SCALAR
   (void)hi;
   return hn::DemoteTo(df, lo);

@@ -21,17 +21,14 @@ namespace texgen::procedural::detail::HWY_NAMESPACE {
 
 /// Keys of lattice index C and C + 1 on one axis (C exact integers in double, aperiodic).
 template <class DF>
-HWY_INLINE void AxisKeys(DF df, VD<DF> c_lo, VD<DF> c_hi, int axis, std::uint32_t base, VU<DF>& k0,
+HWY_INLINE void AxisKeys(DF df, VD<DF> c_lo, VD<DF> c_hi, int axis, VU<DF> base, VU<DF>& k0,
                          VU<DF>& k1) {
-  const DU<DF> du;
   const auto prime_low = kPrimeLow[static_cast<std::size_t>(axis)];
   const auto prime_high = kPrimeHigh[static_cast<std::size_t>(axis)];
   VU<DF> low, high;
   IndexWords(df, c_lo, c_hi, low, high);
   k0 = KeyOf(df, low, high, prime_low, prime_high, base);
-  const auto carry = hn::Eq(low, hn::Set(du, 0xFFFFFFFFu));
-  k1 = hn::Add(hn::Add(k0, hn::Set(du, prime_low)),
-               hn::IfThenElseZero(carry, hn::Set(du, prime_high)));
+  k1 = NextKey(df, k0, low, prime_low, prime_high);
 }
 
 /// Adds one simplex corner's contribution (r2 = squared radius of the kernel).
@@ -64,8 +61,8 @@ inline constexpr float kSimplexScale3 = 76.0f;
 struct SimplexBasis3 {
   static constexpr int kDimensions = 3;
 
-  template <bool kGrad, class DF>
-  static HWY_INLINE void Eval(DF df, const FractalPlan& /*plan*/, const OctavePlan& octave,
+  template <bool kGrad, bool kPeriodic, class DF>
+  static HWY_INLINE void Eval(DF df, const FractalPlan& /*plan*/, const OctaveLanes<DF>& octave,
                               const Positions<DF>& q, VF<DF>& value, VF<DF>* grad) {
     const DD<DF> dd;
     const DU<DF> du;
@@ -108,7 +105,7 @@ struct SimplexBasis3 {
       x0[a] = hn::Add(hn::Sub(r[a], cell[a]), unskew);
       const auto c_lo = hn::Add(hn::Add(f_lo[a], m_lo), PromoteLower(df, cell[a]));
       const auto c_hi = hn::Add(hn::Add(f_hi[a], m_hi), PromoteUpper(df, cell[a]));
-      AxisKeys(df, c_lo, c_hi, a, a == 0 ? octave.key : 0u, k0[a], k1[a]);
+      AxisKeys(df, c_lo, c_hi, a, AxisBase(df, octave, a), k0[a], k1[a]);
     }
     // Which simplex: the first corner steps along the largest offset, the second along the
     // two largest.
@@ -156,8 +153,8 @@ struct SimplexBasis3 {
 struct SimplexBasis2 {
   static constexpr int kDimensions = 2;
 
-  template <bool kGrad, class DF>
-  static HWY_INLINE void Eval(DF df, const FractalPlan& /*plan*/, const OctavePlan& octave,
+  template <bool kGrad, bool kPeriodic, class DF>
+  static HWY_INLINE void Eval(DF df, const FractalPlan& /*plan*/, const OctaveLanes<DF>& octave,
                               const Positions<DF>& q, VF<DF>& value, VF<DF>* grad) {
     const DD<DF> dd;
     const DU<DF> du;
@@ -179,7 +176,7 @@ struct SimplexBasis2 {
     for (int a = 0; a < 2; ++a) {
       x0[a] = DemoteHalves(df, hn::Add(hn::Sub(q.lo[a], c_lo[a]), unskew_lo),
                            hn::Add(hn::Sub(q.hi[a], c_hi[a]), unskew_hi));
-      AxisKeys(df, c_lo[a], c_hi[a], a, a == 0 ? octave.key : 0u, k0[a], k1[a]);
+      AxisKeys(df, c_lo[a], c_hi[a], a, AxisBase(df, octave, a), k0[a], k1[a]);
     }
     const auto x_first = hn::Gt(x0[0], x0[1]);
     const hn::Mask<DF> step1[2] = {x_first, hn::Not(x_first)};

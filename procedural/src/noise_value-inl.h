@@ -29,13 +29,13 @@ template <int kDims>
 struct ValueBasis {
   static constexpr int kDimensions = kDims;
 
-  template <bool kGrad, class DF>
-  static HWY_INLINE void Eval(DF df, const FractalPlan& /*plan*/, const OctavePlan& octave,
+  template <bool kGrad, bool kPeriodic, class DF>
+  static HWY_INLINE void Eval(DF df, const FractalPlan& plan, const OctaveLanes<DF>& octave,
                               const Positions<DF>& q, VF<DF>& value, VF<DF>* grad) {
     constexpr int kCorners = 1 << kDims;
     VF<DF> t[kDims];
     VU<DF> keys[kCorners];
-    LatticeCorners<kDims>(df, octave, q, t, keys);
+    LatticeCorners<kDims, kPeriodic>(df, plan, octave, q, t, keys);
     VF<DF> fade[kDims];
     TEXGEN_NOISE_UNROLL
     for (int a = 0; a < kDims; ++a) fade[a] = Fade(df, t[a], hn::Sub(t[a], hn::Set(df, 1.0f)));

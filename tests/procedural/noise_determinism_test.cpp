@@ -60,6 +60,53 @@ TEST(NoiseDeterminism, SinglePointEqualsBatch) {
   }
 }
 
+// The single-point kernel spreads octaves over lanes, up to 8 per pass: more octaves take
+// several passes (and fractional counts a partial last one) and must still match the batch.
+TEST(NoiseDeterminism, SinglePointEqualsBatchBeyondOnePassOfOctaves) {
+  const auto points = test_points();
+  for (const double octaves : {8.0, 9.0, 12.5, 17.0, 24.0}) {
+    for (const Fractal kind : {Fractal::fbm, Fractal::ridged}) {
+      NoiseSpec spec;
+      spec.fractal.kind = kind;
+      spec.fractal.octaves = octaves;
+      spec.warp.amplitude = octaves > 16.0 ? 0.25 : 0.0;
+      const auto r = testing::run_batch(spec, points.batch(), true);
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        const glm::dvec4 p(points.axis[0][i], points.axis[1][i], points.axis[2][i],
+                           points.axis[3][i]);
+        const NoiseSample s = evaluate(spec, p, points.footprint[i]);
+        ASSERT_EQ(bits(s.value), bits(r.value[i])) << octaves << " octaves, point " << i;
+        for (int a = 0; a < spec.basis.dimensions; ++a) {
+          ASSERT_EQ(bits(s.gradient[a]), bits(r.gradient[a][i])) << octaves << " octaves";
+        }
+      }
+    }
+  }
+}
+
+// The free functions reuse the last plan while the spec is the same; a changed spec must be
+// planned afresh, and going back to the first spec must give its bits again.
+TEST(NoiseDeterminism, FreeFunctionsReplanWhenTheSpecChanges) {
+  const auto points = test_points();
+  NoiseSpec first;
+  first.fractal.octaves = 4;
+  NoiseSpec second = first;
+  second.basis.seed = first.basis.seed + 1;
+  const auto a1 = testing::run_batch(first, points.batch(), false);
+  const auto b = testing::run_batch(second, points.batch(), false);
+  const auto a2 = testing::run_batch(first, points.batch(), false);
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    ASSERT_EQ(bits(a1.value[i]), bits(a2.value[i])) << i;
+    differing += bits(a1.value[i]) != bits(b.value[i]) ? 1 : 0;
+  }
+  EXPECT_GT(differing, points.size() / 2);
+  for (std::size_t i = 0; i < 16; ++i) {
+    const glm::dvec4 p(points.axis[0][i], points.axis[1][i], points.axis[2][i], points.axis[3][i]);
+    EXPECT_EQ(bits(evaluate(second, p, points.footprint[i]).value), bits(b.value[i])) << i;
+  }
+}
+
 TEST(NoiseDeterminism, PlannedNoiseObjectEqualsTheFreeFunctions) {
   const auto points = test_points();
   for (const NoiseSpec& spec : representative_specs()) {
