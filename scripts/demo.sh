@@ -1,6 +1,12 @@
 #!/usr/bin/env bash
-# The main job on its built-in default: a marble texture set in ./out.
+# The main job on its built-in defaults, into ./out: a marble texture set and its preview on
+# a sphere, then the built-in torus textured with marble (UV atlas, baked maps, OBJ + MTL)
+# and its preview.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/build.sh" release
-"$root/build/release/tools/texgen" solid marble -o out
+texgen="$root/build/release/tools/texgen"
+"$texgen" solid marble -o out
+"$texgen" preview out --name marble --mesh sphere -o out/marble_preview.png
+"$texgen" mesh --texture solid:marble -o out
+"$texgen" preview out --name torus --mesh out/torus.obj -o out/torus_preview.png
