@@ -21,10 +21,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,11 +34,15 @@
 #include <glm/geometric.hpp>
 
 #include "surfaces_test_support.hpp"
+#include "texgen/core/scaled_field.hpp"
 #include "texgen/procedural/solid.hpp"
 #include "texgen/surfaces/atlas_bake.hpp"
 #include "texgen/surfaces/mesh_generators.hpp"
 #include "texgen/surfaces/mesh_import.hpp"
+#include "texgen/surfaces/mesh_repair.hpp"
 #include "texgen/surfaces/tangent_frame.hpp"
+#include "texgen/surfaces/textured_mesh.hpp"
+#include "texgen/surfaces/uv_atlas.hpp"
 
 namespace texgen::surfaces {
 namespace {
@@ -242,6 +248,11 @@ TEST(SeamAgreement, SpotPositionFieldAgreesWithinTheInterpolationBound) {
 /// spot at 1024^2: 1.8 at full size, 1.15 at MIP level 2; baking without the evaluated border
 /// gives 5.3 at full size, leaving the gutters black 5.7 at MIP level 2.
 constexpr double kSeamToInteriorErrorRatio = 2.5;
+/// Half a step of the 8-bit basecolor file: a mean seam error below it cannot show. Needed
+/// where the interior error itself is far below a step (a low-frequency texture on a dense
+/// map, as on the shared meshes below: interior errors of 0.0004-0.0012 and seam errors of
+/// 0.0005-0.0012 measured at 1024^2), which would make the ratio alone meaningless.
+constexpr double kInvisibleMeanError = 0.5 / 255.0;
 
 double max_channel(const glm::vec3& v) {
   return double{std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)})};
@@ -322,11 +333,16 @@ double mean_seam_error(const core::Field& field, const TriMesh& mesh,
 
 /// Bakes marble and compares seams with the interior, at full size and MIP level 2 (where
 /// the reference is the field band-limited to a 4-texel footprint).
-void expect_marble_seams_invisible(const SurfaceMesh& mesh, int size) {
-  const auto marble = procedural::make_solid("marble", {}, {});
+/// `min_seam_points`: fewer points along seams fail the test (a mesh with few seams gives
+/// noisy means).
+void expect_marble_seams_invisible(const SurfaceMesh& mesh, int size,
+                                   std::shared_ptr<const core::Field> marble = nullptr,
+                                   std::size_t min_seam_points = 100) {
+  if (!marble) marble = procedural::make_solid("marble", {}, {});
   const AtlasBake bake = bake_atlas(*marble, mesh, {.size = size}, 2, core::Progress::silent());
   const std::vector<SeamPoint> points = seam_points(mesh.mesh, size);
-  ASSERT_GT(points.size(), 100u);
+  ASSERT_GE(points.size(), min_seam_points);
+  if (points.empty()) return;  // charts meet no other chart along an edge: nothing to compare
   const Image level0(bake.set.basecolor);
   const Image level2 = level0.downsampled(2);
   for (const auto& [level, map] : {std::pair{0, &level0}, std::pair{2, &level2}}) {
@@ -336,7 +352,8 @@ void expect_marble_seams_invisible(const SurfaceMesh& mesh, int size) {
     const std::string suffix = "_level" + std::to_string(level);
     ::testing::Test::RecordProperty("seam_error" + suffix, std::to_string(seam));
     ::testing::Test::RecordProperty("interior_error" + suffix, std::to_string(interior));
-    EXPECT_LE(seam, kSeamToInteriorErrorRatio * interior) << "MIP level " << level;
+    EXPECT_LE(seam, std::max(kSeamToInteriorErrorRatio * interior, kInvisibleMeanError))
+        << "MIP level " << level << ", interior error " << interior;
   }
 }
 
@@ -348,6 +365,41 @@ TEST(SeamAgreement, SpotMarbleSeamsMatchTheInteriorAtFullSizeAndMipLevel2) {
   REQUIRE_SHARED_MESHES();
   expect_marble_seams_invisible(spot(), 1024);
 }
+
+// Every shared mesh, through the automatic atlas (as `texgen mesh` does when a mesh has no
+// uvs): marble lookups at seams are as close to the field as lookups inside the charts, at
+// full size and at MIP level 2.
+class SharedMeshAtlasSeams : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(SharedMeshAtlasSeams, MarbleSeamsMatchTheInteriorAtFullSizeAndMipLevel2) {
+  REQUIRE_SHARED_MESHES();
+  SurfaceMesh mesh = import_mesh(testing::shared_meshes_dir() / GetParam());
+  repair(mesh);
+  AtlasOptions options;
+  options.map_size = 1024;
+  const AtlasReport atlas = build_atlas(mesh, options, core::Progress::silent());
+  if (atlas.charts == 1) {
+    EXPECT_TRUE(seam_points(mesh.mesh, options.map_size).empty());
+  }
+  // Placed as `texgen mesh` places it: the mesh's largest extent spans one unit tile.
+  const ObjectFrame frame = unit_object_frame(mesh);
+  const auto marble = std::make_shared<core::ScaledField>(procedural::make_solid("marble", {}, {}),
+                                                          frame.origin, frame.scale);
+  expect_marble_seams_invisible(mesh, options.map_size, marble, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryMesh, SharedMeshAtlasSeams,
+                         ::testing::Values("blobby_3cc.off", "cow.obj", "degtri_sliding.off",
+                                           "elephant-with-holes.off", "fandisk.off", "knot1.off",
+                                           "mesh_with_border.off", "sphere.off", "spot.obj",
+                                           "spot_quads.obj", "stanford-bunny.obj", "suzanne.obj"),
+                         [](const auto& param_info) {
+                           std::string name = param_info.param;
+                           for (char& c : name) {
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           }
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace texgen::surfaces
