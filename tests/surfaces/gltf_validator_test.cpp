@@ -28,27 +28,10 @@ namespace {
 using testing::ScratchDir;
 using namespace testing::gltf_validator;
 
-core::TextureSet small_texture_set(const std::string& name) {
-  core::TextureSet set;
-  set.name = name;
-  const int n = 16;
-  set.basecolor = OIIO::ImageBuf(OIIO::ImageSpec(n, n, 3, OIIO::TypeDesc::FLOAT));
-  set.height = OIIO::ImageBuf(OIIO::ImageSpec(n, n, 1, OIIO::TypeDesc::FLOAT));
-  set.normal = OIIO::ImageBuf(OIIO::ImageSpec(n, n, 3, OIIO::TypeDesc::FLOAT));
-  const float colour[3] = {0.7f, 0.4f, 0.2f};
-  const float height[1] = {0.0f};
-  const float normal[3] = {0.0f, 0.0f, 1.0f};
-  OIIO::ImageBufAlgo::fill(set.basecolor, colour);
-  OIIO::ImageBufAlgo::fill(set.height, height);
-  OIIO::ImageBufAlgo::fill(set.normal, normal);
-  set.height_amplitude = 0.05f;
-  return set;
-}
-
 TEST(GltfValidator, ExportedMeshesHaveNoErrorsOrWarnings) {
   ASSERT_TRUE(validator_installed());
   ScratchDir dir;
-  const core::TextureSet set = small_texture_set("maps");
+  const core::TextureSet set = testing::flat_texture_set("maps", 16);
   core::write_texture_set(set, dir.path());
   const MaterialFiles material = material_for_texture_set(set.name, set.height_amplitude);
 

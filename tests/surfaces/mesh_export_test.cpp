@@ -442,27 +442,10 @@ TEST(MeshExport, BadInputIsRefusedWithTheReason) {
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
-core::TextureSet small_texture_set(const std::string& name) {
-  core::TextureSet set;
-  set.name = name;
-  const int n = 8;
-  set.basecolor = OIIO::ImageBuf(OIIO::ImageSpec(n, n, 3, OIIO::TypeDesc::FLOAT));
-  set.height = OIIO::ImageBuf(OIIO::ImageSpec(n, n, 1, OIIO::TypeDesc::FLOAT));
-  set.normal = OIIO::ImageBuf(OIIO::ImageSpec(n, n, 3, OIIO::TypeDesc::FLOAT));
-  const float colour[3] = {0.6f, 0.3f, 0.1f};
-  const float height[1] = {0.01f};
-  const float normal[3] = {0.0f, 0.0f, 1.0f};
-  OIIO::ImageBufAlgo::fill(set.basecolor, colour);
-  OIIO::ImageBufAlgo::fill(set.height, height);
-  OIIO::ImageBufAlgo::fill(set.normal, normal);
-  set.height_amplitude = 0.05f;
-  return set;
-}
-
 TEST(MeshExport, StagedMeshAndTextureSetLandInOneCommit) {
   ScratchDir dir;
   const SurfaceMesh mesh = build_surface_mesh(make_cube());
-  const core::TextureSet set = small_texture_set("crate");
+  const core::TextureSet set = testing::flat_texture_set("crate", 8);
   const MaterialFiles material = material_for_texture_set(set.name, set.height_amplitude);
   {
     core::StagedFiles staged(dir.path());

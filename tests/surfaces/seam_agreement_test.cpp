@@ -393,13 +393,7 @@ INSTANTIATE_TEST_SUITE_P(EveryMesh, SharedMeshAtlasSeams,
                                            "elephant-with-holes.off", "fandisk.off", "knot1.off",
                                            "mesh_with_border.off", "sphere.off", "spot.obj",
                                            "spot_quads.obj", "stanford-bunny.obj", "suzanne.obj"),
-                         [](const auto& param_info) {
-                           std::string name = param_info.param;
-                           for (char& c : name) {
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           }
-                           return name;
-                         });
+                         testing::file_param_name);
 
 }  // namespace
 }  // namespace texgen::surfaces

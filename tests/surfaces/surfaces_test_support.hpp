@@ -5,9 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+
+#include <cctype>
 #include <filesystem>
 #include <string>
 
+#include <OpenImageIO/imagebufalgo.h>
+
+#include "texgen/core/texture_set.hpp"
 #include "texgen/surfaces/surface_mesh.hpp"
 
 namespace texgen::surfaces::testing {
@@ -20,6 +25,32 @@ inline std::filesystem::path data_dir() {
 /// ../shared/data/meshes beside the checkout (may be absent on a fresh clone).
 inline std::filesystem::path shared_meshes_dir() {
   return std::filesystem::path(TEXGEN_SHARED_DATA) / "meshes";
+}
+
+/// A gtest parameter name for a file name: "stanford-bunny.obj" -> "stanford_bunny_obj".
+inline std::string file_param_name(const ::testing::TestParamInfo<const char*>& info) {
+  std::string name = info.param;
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  }
+  return name;
+}
+
+/// A `size`^2 texture set of one colour, height 0 and flat normals (amplitude 0.05).
+inline core::TextureSet flat_texture_set(const std::string& name, int size) {
+  core::TextureSet set;
+  set.name = name;
+  set.basecolor = OIIO::ImageBuf(OIIO::ImageSpec(size, size, 3, OIIO::TypeDesc::FLOAT));
+  set.height = OIIO::ImageBuf(OIIO::ImageSpec(size, size, 1, OIIO::TypeDesc::FLOAT));
+  set.normal = OIIO::ImageBuf(OIIO::ImageSpec(size, size, 3, OIIO::TypeDesc::FLOAT));
+  const float colour[3] = {0.7f, 0.4f, 0.2f};
+  const float height[1] = {0.0f};
+  const float normal[3] = {0.0f, 0.0f, 1.0f};
+  OIIO::ImageBufAlgo::fill(set.basecolor, colour);
+  OIIO::ImageBufAlgo::fill(set.height, height);
+  OIIO::ImageBufAlgo::fill(set.normal, normal);
+  set.height_amplitude = 0.05f;
+  return set;
 }
 
 /// A fresh directory for one test, removed when the object goes.
