@@ -19,6 +19,8 @@ class BitMask {
 
   bool test(int x, int y) const { return (row(y)[x >> 6] >> (x & 63)) & 1u; }
   void set(int x, int y) { row(y)[x >> 6] |= std::uint64_t{1} << (x & 63); }
+  /// Sets columns [begin, end) of row y (0 <= begin <= end <= width).
+  void set_span(int y, int begin, int end);
 
   const std::uint64_t* row(int y) const {
     return bits_.data() + static_cast<std::size_t>(y) * words_;
@@ -43,12 +45,48 @@ class BitMask {
   /// (H-1-r, c), (W-1-c, H-1-r) or (r, W-1-c) for turns 1, 2, 3.
   BitMask turned(int turn) const;
 
+  /// Texel (c, r) goes to (r, c): an H x W mask (64 x 64 blocks at a time).
+  BitMask transposed() const;
+  /// Texel (c, r) goes to (W-1-c, r).
+  BitMask mirrored_columns() const;
+  /// Texel (c, r) goes to (c, H-1-r).
+  BitMask mirrored_rows() const;
+
   /// This mask grown by `radius` texels in every direction (square neighbourhood); the
   /// result is (W + 2 radius) x (H + 2 radius) with this mask's (0, 0) at (radius, radius).
   BitMask dilated(int radius) const;
 
   /// Number of set bits in row y.
   int count_row(int y) const;
+
+  /// The first column c >= from such that columns [c, c + length) of row y are clear and
+  /// inside the mask; width() when there is none.
+  int find_clear_run(int y, int from, int length) const;
+
+  /// Calls f(begin, end) for every maximal run of set bits [begin, end) in row y.
+  template <typename F>
+  void for_each_set_run(int y, F&& f) const {
+    int x = 0;
+    while (x < width_) {
+      while (x < width_) {  // skip clear bits
+        const std::uint64_t set = bits_at(x, y);
+        if (set == 0) {
+          x += 64;
+          continue;
+        }
+        x += std::countr_zero(set);
+        break;
+      }
+      if (x >= width_) return;
+      const int begin = x;
+      while (x < width_) {  // bits past the last word read as clear
+        const int ones = std::countr_one(bits_at(x, y));
+        x += ones;
+        if (ones < 64) break;
+      }
+      f(begin, std::min(x, width_));
+    }
+  }
 
   /// Calls f(begin, end) for every maximal run of clear bits [begin, end) in row y.
   template <typename F>

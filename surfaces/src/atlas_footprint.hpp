@@ -11,10 +11,18 @@ namespace texgen::surfaces::detail {
 inline constexpr double kFootprintMargin = 1e-3;
 
 struct Footprint {
-  int width = 0;   ///< texel columns [0, width)
-  int height = 0;  ///< texel rows [0, height)
-  BitMask mask;    ///< width x height, set = touched
+  int width = 0;    ///< texel columns [0, width)
+  int height = 0;   ///< texel rows [0, height)
+  BitMask mask;     ///< width x height, set = touched
+  BitMask columns;  ///< mask transposed (height x width): row c holds column c of the mask
 };
+
+/// Width and height chart_footprint() gives, without rasterising.
+struct FootprintSize {
+  int width = 0;
+  int height = 0;
+};
+FootprintSize footprint_size(const ChartLayout& layout, double texels_per_uv);
 
 /// Conservative footprint of the chart's triangles with uvs scaled by `texels_per_uv` (the
 /// chart's uvs start at (0, 0), see orient_to_minimal_box()). Texel (c, r) is [c, c+1) x

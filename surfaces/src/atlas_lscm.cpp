@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <vector>
 
 #include <Eigen/Sparse>
@@ -52,25 +53,25 @@ bool flatten_lscm(const AtlasFaces& table, ChartLayout& layout) {
   const double pin_distance = glm::length(table.positions[layout.vertices[pin_b]] -
                                           table.positions[layout.vertices[pin_a]]);
 
-  // Unknowns: (u, v) of every free vertex, interleaved.
+  // Unknowns: z = u + i v of every free vertex. LSCM in complex form (Levy et al. 2002): per
+  // triangle the conformality residual sum_k w_k z_k, w_k = i (q_{k+2} - q_{k+1}) / sqrt(2
+  // area); its real and imaginary parts are the two Cauchy-Riemann residuals. The normal
+  // equations W^H W z = -W^H W_pinned z_pinned are Hermitian with half the unknowns (and a
+  // quarter of the entries) of the real (u, v) system.
+  using Complex = std::complex<double>;
   std::vector<std::int32_t> free_index(n, -1);
   std::int32_t free_count = 0;
   for (std::size_t i = 0; i < n; ++i) {
     if (i != pin_a && i != pin_b) free_index[i] = free_count++;
   }
-  std::vector<glm::dvec2> pinned(n, glm::dvec2(0.0));
-  pinned[pin_b] = glm::dvec2(pin_distance, 0.0);
+  std::vector<Complex> pinned(n, Complex(0.0));
+  pinned[pin_b] = Complex(pin_distance, 0.0);
 
-  const auto unknowns = static_cast<Eigen::Index>(2 * free_count);
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(layout.faces.size() * 42);
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(unknowns);
+  const auto unknowns = static_cast<Eigen::Index>(free_count);
+  std::vector<Eigen::Triplet<Complex>> triplets;
+  triplets.reserve(layout.faces.size() * 6);
+  Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(unknowns);
 
-  struct Term {
-    std::int32_t column;  // unknown index, or -1 when pinned
-    double coefficient;
-    double pinned_value;
-  };
   for (std::size_t t = 0; t < layout.faces.size(); ++t) {
     const auto& corner = layout.corners[t];
     const std::uint32_t f = layout.faces[t];
@@ -78,48 +79,34 @@ bool flatten_lscm(const AtlasFaces& table, ChartLayout& layout) {
                                   corner_position(table, f, 2));
     const double twice_area = q[1].x * q[2].y;
     if (!(twice_area > 0.0)) continue;
-    // Cauchy-Riemann residuals du/dx - dv/dy and du/dy + dv/dx, times sqrt(area), written with
-    // the edges opposite each corner; rows weighted 1 / sqrt(2 area).
     const double weight = 1.0 / std::sqrt(twice_area);
-    std::array<std::array<Term, 6>, 2> rows{};
+    std::array<Complex, 3> w{};
+    Complex pinned_sum(0.0);
     for (std::size_t k = 0; k < 3; ++k) {
       const glm::dvec2 e = q[(k + 2) % 3] - q[(k + 1) % 3];
-      const std::size_t v = corner[k];
-      const std::int32_t iu = free_index[v] < 0 ? -1 : 2 * free_index[v];
-      const std::int32_t iv = free_index[v] < 0 ? -1 : 2 * free_index[v] + 1;
-      rows[0][2 * k] = {iu, -e.y * weight, pinned[v].x};
-      rows[0][2 * k + 1] = {iv, -e.x * weight, pinned[v].y};
-      rows[1][2 * k] = {iu, e.x * weight, pinned[v].x};
-      rows[1][2 * k + 1] = {iv, -e.y * weight, pinned[v].y};
+      w[k] = Complex(-e.y * weight, e.x * weight);
+      if (free_index[corner[k]] < 0) pinned_sum += w[k] * pinned[corner[k]];
     }
-    for (const auto& row : rows) {
-      double pinned_sum = 0.0;
-      for (const Term& term : row) {
-        if (term.column < 0) pinned_sum += term.coefficient * term.pinned_value;
-      }
-      for (const Term& a : row) {
-        if (a.column < 0) continue;
-        rhs[a.column] -= a.coefficient * pinned_sum;
-        for (const Term& b : row) {
-          if (b.column < 0 || b.column > a.column) continue;  // lower triangle only
-          triplets.emplace_back(a.column, b.column, a.coefficient * b.coefficient);
-        }
+    for (std::size_t a = 0; a < 3; ++a) {
+      const std::int32_t ia = free_index[corner[a]];
+      if (ia < 0) continue;
+      rhs[ia] -= std::conj(w[a]) * pinned_sum;
+      for (std::size_t b = 0; b < 3; ++b) {
+        const std::int32_t ib = free_index[corner[b]];
+        if (ib < 0 || ib > ia) continue;  // lower triangle only
+        triplets.emplace_back(ia, ib, std::conj(w[a]) * w[b]);
       }
     }
   }
-  Eigen::SparseMatrix<double> normal_matrix(unknowns, unknowns);
+  Eigen::SparseMatrix<Complex> normal_matrix(unknowns, unknowns);
   normal_matrix.setFromTriplets(triplets.begin(), triplets.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> solver(normal_matrix);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<Complex>, Eigen::Lower> solver(normal_matrix);
   if (solver.info() != Eigen::Success) return false;
-  const Eigen::VectorXd solution = solver.solve(rhs);
+  const Eigen::VectorXcd solution = solver.solve(rhs);
   if (solver.info() != Eigen::Success) return false;
   for (std::size_t i = 0; i < n; ++i) {
-    if (free_index[i] < 0) {
-      layout.uv[i] = pinned[i];
-    } else {
-      const auto j = static_cast<Eigen::Index>(2 * free_index[i]);
-      layout.uv[i] = glm::dvec2(solution[j], solution[j + 1]);
-    }
+    const Complex z = free_index[i] < 0 ? pinned[i] : solution[free_index[i]];
+    layout.uv[i] = glm::dvec2(z.real(), z.imag());
     if (!std::isfinite(layout.uv[i].x) || !std::isfinite(layout.uv[i].y)) return false;
   }
   return true;

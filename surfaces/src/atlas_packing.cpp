@@ -5,6 +5,7 @@
 #include <numeric>
 #include <string>
 
+#include <tbb/parallel_for.h>
 #include <glm/common.hpp>
 
 #include "atlas_footprint.hpp"
@@ -28,8 +29,42 @@ double uv_area(const ChartLayout& chart) {
 
 struct Attempt {
   bool fits = false;
-  std::vector<Footprint> footprints;
+  std::vector<FootprintSize> sizes;
   std::vector<Placement> placements;
+};
+
+// The turned footprints of the charts in placement order, rasterised on demand in batches
+// (in parallel; each is a pure function of its chart, so the thread count changes nothing).
+class LazyTurns {
+ public:
+  LazyTurns(const std::vector<ChartLayout>& charts, const std::vector<std::size_t>& order,
+            double density, int padding)
+      : charts_(charts),
+        order_(order),
+        density_(density),
+        padding_(padding),
+        turns_(order.size()) {}
+
+  const ChartTurns& operator()(std::size_t rank) {
+    if (rank >= made_) {
+      const std::size_t end = std::min(order_.size(), std::max(rank + 1, made_ + batch_));
+      tbb::parallel_for(made_, end, [&](std::size_t r) {
+        turns_[r] = make_chart_turns(chart_footprint(charts_[order_[r]], density_), padding_);
+      });
+      made_ = end;
+      batch_ *= 2;
+    }
+    return turns_[rank];
+  }
+
+ private:
+  const std::vector<ChartLayout>& charts_;
+  const std::vector<std::size_t>& order_;
+  double density_;
+  int padding_;
+  std::vector<ChartTurns> turns_;
+  std::size_t made_ = 0;
+  std::size_t batch_ = 8;  // first attempts that fail usually do so within a few charts
 };
 
 Attempt try_density(const std::vector<ChartLayout>& charts, double density,
@@ -46,19 +81,14 @@ Attempt try_density(const std::vector<ChartLayout>& charts, double density,
     area += uv_area(chart) * density * density;
   }
   if (area > free_side * free_side) return attempt;
-  attempt.footprints.reserve(charts.size());
-  std::vector<ChartTurns> turns;
-  turns.reserve(charts.size());
-  for (const ChartLayout& chart : charts) {
-    attempt.footprints.push_back(chart_footprint(chart, density));
-    turns.push_back(make_chart_turns(attempt.footprints.back(), options.padding));
-  }
+  attempt.sizes.reserve(charts.size());
+  for (const ChartLayout& chart : charts) attempt.sizes.push_back(footprint_size(chart, density));
   // Biggest first: longest side, then area, then chart index.
   std::vector<std::size_t> order(charts.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    const Footprint& fa = attempt.footprints[a];
-    const Footprint& fb = attempt.footprints[b];
+    const FootprintSize& fa = attempt.sizes[a];
+    const FootprintSize& fb = attempt.sizes[b];
     const int sa = std::max(fa.width, fa.height), sb = std::max(fb.width, fb.height);
     if (sa != sb) return sa > sb;
     const long long aa = static_cast<long long>(fa.width) * fa.height;
@@ -66,14 +96,16 @@ Attempt try_density(const std::vector<ChartLayout>& charts, double density,
     if (aa != ab) return aa > ab;
     return a < b;
   });
-  attempt.fits = place_charts(turns, order, options.map_size, options.padding, attempt.placements);
+  LazyTurns turns(charts, order, density, options.padding);
+  attempt.fits = place_charts([&](std::size_t rank) -> const ChartTurns& { return turns(rank); },
+                              order, options.map_size, options.padding, attempt.placements);
   return attempt;
 }
 
 void apply(std::vector<ChartLayout>& charts, const Attempt& attempt, double density, int map_size) {
   const double map = static_cast<double>(map_size);
   for (std::size_t i = 0; i < charts.size(); ++i) {
-    const Footprint& fp = attempt.footprints[i];
+    const FootprintSize& fp = attempt.sizes[i];
     const Placement& at = attempt.placements[i];
     for (glm::dvec2& t : charts[i].uv) {
       const TexelPoint p = turn_texel(t.x * density, t.y * density, at.turn, fp.width, fp.height);

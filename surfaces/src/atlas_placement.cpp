@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <limits>
+#include <utility>
 
 namespace texgen::surfaces::detail {
 
@@ -15,25 +16,28 @@ TurnedFootprint make_turn(BitMask mask, int padding) {
   t.run.assign(rows, 0);
   t.first.assign(rows, mask.width());
   t.solid.assign(rows, 0);
+  t.word_begin.assign(rows, 0);
+  t.word_end.assign(rows, 0);
   int best = -1;
   for (int r = 0; r < mask.height(); ++r) {
-    // Runs of touched texels, walked set bit by set bit.
-    int longest = 0, longest_end = 0, count = 0, run_end = -2, run_length = 0;
-    const std::uint64_t* bits = mask.row(r);
-    for (int k = 0; k < mask.words_per_row(); ++k) {
-      for (std::uint64_t word = bits[k]; word != 0; word &= word - 1) {
-        const int c = 64 * k + std::countr_zero(word);
-        if (count++ == 0) t.first[static_cast<std::size_t>(r)] = c;
-        run_length = c == run_end ? run_length + 1 : 1;
-        run_end = c + 1;
-        if (run_length > longest) {
-          longest = run_length;
-          longest_end = run_end;
-        }
+    const auto ri = static_cast<std::size_t>(r);
+    int longest = 0, longest_end = 0, count = 0, first = -1, last = -1;
+    mask.for_each_set_run(r, [&](int begin, int end) {
+      if (first < 0) first = begin;
+      last = end - 1;
+      count += end - begin;
+      if (end - begin > longest) {  // the first of the longest runs
+        longest = end - begin;
+        longest_end = end;
       }
+    });
+    if (first >= 0) {
+      t.first[ri] = first;
+      t.word_begin[ri] = first >> 6;
+      t.word_end[ri] = (last >> 6) + 1;
     }
-    t.run[static_cast<std::size_t>(r)] = longest;
-    t.solid[static_cast<std::size_t>(r)] = count == longest ? 1 : 0;
+    t.run[ri] = longest;
+    t.solid[ri] = count == longest ? 1 : 0;
     if (longest > best) {
       best = longest;
       t.key_row = r;
@@ -71,21 +75,46 @@ int longest_clear_run(const BitMask& map, int y) {
   return longest;
 }
 
+// Columns [begin, end) of the run of set bits that holds the set bit j of row r of `mask`.
+std::pair<int, int> run_around(const BitMask& mask, int r, int j) {
+  const std::uint64_t* bits = mask.row(r);
+  int k = j >> 6;
+  const int b = j & 63;
+  int ones = std::countl_one(bits[k] << (63 - b));  // bits b, b - 1, ... of word k
+  int begin = j - ones + 1;
+  bool reaches_word_start = ones == b + 1;
+  while (reaches_word_start && k > 0) {
+    --k;
+    ones = std::countl_one(bits[k]);
+    begin -= ones;
+    reaches_word_start = ones == 64;
+  }
+  int end = j;
+  while (true) {  // bits past the last word read as clear
+    ones = std::countr_one(mask.bits_at(end, r));
+    end += ones;
+    if (ones < 64) break;
+  }
+  return {begin, end};
+}
+
 // 0 when the footprint fits at (x, y); otherwise how far right the next position that can
-// fit is at least (1 unless a solid row tells more).
+// fit is at least. When mask texel j of row r hits the map, the run of the mask row around j
+// needs a clear run of the map row at least as long, right of the hit texel.
 int collision_skip(const BitMask& map, const TurnedFootprint& t, int x, int y) {
   const BitMask& m = t.mask;
   auto row_skip = [&](int r) {
     const std::uint64_t* bits = m.row(r);
-    for (int k = 0; k < m.words_per_row(); ++k) {
+    const auto ri = static_cast<std::size_t>(r);
+    for (int k = t.word_begin[ri]; k < t.word_end[ri]; ++k) {
       if (bits[k] == 0) continue;
       const std::uint64_t hit = map.bits_at(x + 64 * k, y + r) & bits[k];
       if (hit == 0) continue;
-      const auto ri = static_cast<std::size_t>(r);
-      if (!t.solid[ri]) return 1;
-      // A solid row covers the map texel at its first hit j for every shift up to j - first.
       const int j = 64 * k + std::countr_zero(hit);
-      return std::max(1, j - t.first[ri] + 1);
+      const auto [begin, end] =
+          t.solid[ri] ? std::pair{t.first[ri], t.first[ri] + t.run[ri]} : run_around(m, r, j);
+      const int clear = map.find_clear_run(y + r, x + j + 1, end - begin);
+      return clear - begin - x;  // > 0: clear > x + j >= x + begin
     }
     return 0;
   };
@@ -98,9 +127,11 @@ int collision_skip(const BitMask& map, const TurnedFootprint& t, int x, int y) {
 }  // namespace
 
 ChartTurns make_chart_turns(const Footprint& footprint, int padding) {
-  return {make_turn(footprint.mask, padding), make_turn(footprint.mask.turned(1), padding),
-          make_turn(footprint.mask.turned(2), padding),
-          make_turn(footprint.mask.turned(3), padding)};
+  // The quarter turns of BitMask::turned(), from the mask and its transpose.
+  return {make_turn(footprint.mask, padding),
+          make_turn(footprint.columns.mirrored_columns(), padding),
+          make_turn(footprint.mask.mirrored_columns().mirrored_rows(), padding),
+          make_turn(footprint.columns.mirrored_rows(), padding)};
 }
 
 TexelPoint turn_texel(double x, double y, int turn, int width, int height) {
@@ -116,28 +147,31 @@ TexelPoint turn_texel(double x, double y, int turn, int width, int height) {
   }
 }
 
-bool place_charts(const std::vector<ChartTurns>& charts, const std::vector<std::size_t>& order,
+bool place_charts(const ChartTurnsOfRank& turns_of, const std::vector<std::size_t>& order,
                   int map_size, int padding, std::vector<Placement>& placements) {
   BitMask map(map_size, map_size);
   for (int y = 0; y < map_size; ++y) {
-    for (int x = 0; x < map_size; ++x) {
-      if (x < padding || y < padding || x >= map_size - padding || y >= map_size - padding) {
-        map.set(x, y);
-      }
+    if (y < padding || y >= map_size - padding) {
+      map.set_span(y, 0, map_size);
+    } else {
+      map.set_span(y, 0, padding);
+      map.set_span(y, map_size - padding, map_size);
     }
   }
   std::vector<int> clear_run(static_cast<std::size_t>(map_size));
   for (int y = 0; y < map_size; ++y)
     clear_run[static_cast<std::size_t>(y)] = longest_clear_run(map, y);
   int first_open = padding;
-  placements.assign(charts.size(), Placement{});
+  placements.assign(order.size(), Placement{});
 
-  for (const std::size_t chart : order) {
+  for (std::size_t rank = 0; rank < order.size(); ++rank) {
+    const std::size_t chart = order[rank];
+    const ChartTurns& turns = turns_of(rank);
     bool found = false;
     Placement best;
     int best_top = std::numeric_limits<int>::max();
     for (int turn = 0; turn < 4; ++turn) {
-      const TurnedFootprint& t = charts[chart][static_cast<std::size_t>(turn)];
+      const TurnedFootprint& t = turns[static_cast<std::size_t>(turn)];
       const int w = t.mask.width();
       const int h = t.mask.height();
       const int key_length = t.key_end - t.key_begin;
@@ -171,7 +205,7 @@ bool place_charts(const std::vector<ChartTurns>& charts, const std::vector<std::
     }
     if (!found) return false;
     placements[chart] = best;
-    const TurnedFootprint& t = charts[chart][static_cast<std::size_t>(best.turn)];
+    const TurnedFootprint& t = turns[static_cast<std::size_t>(best.turn)];
     map.add(t.grown, best.x - padding, best.y - padding);
     const int low = std::max(0, best.y - padding);
     const int high = std::min(map_size, best.y + t.mask.height() + padding);

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include "atlas_bitmask.hpp"
@@ -20,6 +21,8 @@ struct TurnedFootprint {
   std::vector<int> run;         ///< per row: longest run of touched texels
   std::vector<int> first;       ///< per row: first touched column (width if none)
   std::vector<char> solid;      ///< per row: touched texels form one run
+  std::vector<int> word_begin;  ///< per row: words [word_begin, word_end) hold its texels
+  std::vector<int> word_end;
   std::vector<int> test_order;  ///< rows in the order collisions are looked for
   int key_row = 0;              ///< the row with the longest run
   int key_begin = 0;            ///< that run: columns [key_begin, key_end)
@@ -42,9 +45,13 @@ struct Placement {
   int y = 0;     ///< offset of the turned footprint's row 0, texels
 };
 
+/// The turned footprints of the chart at position `rank` of the placement order, made on
+/// demand (an attempt that fails early rasterises few charts).
+using ChartTurnsOfRank = std::function<const ChartTurns&(std::size_t rank)>;
+
 /// Places the charts in `order` into a map_size^2 map with `padding` empty texels between
 /// charts and to the border. Returns false as soon as one does not fit.
-bool place_charts(const std::vector<ChartTurns>& charts, const std::vector<std::size_t>& order,
+bool place_charts(const ChartTurnsOfRank& turns_of, const std::vector<std::size_t>& order,
                   int map_size, int padding, std::vector<Placement>& placements);
 
 }  // namespace texgen::surfaces::detail
