@@ -50,6 +50,11 @@ class CameraModel {
   }
 
   const glm::dvec3& eye() const { return eye_; }
+  /// The unnormalised direction through image point (0, 0), the top-left corner.
+  glm::dvec3 corner_direction() const { return forward_ - right_ + up_; }
+  /// How the direction changes per pixel along x (right) and y (down).
+  glm::dvec3 direction_step_x() const { return right_ * (2.0 / width_); }
+  glm::dvec3 direction_step_y() const { return up_ * (-2.0 / height_); }
 
  private:
   int width_, height_;

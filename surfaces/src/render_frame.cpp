@@ -2,9 +2,9 @@
 // surface looks, one coherent shadow stream, Phong. Each pixel's samples are summed in
 // sample order, so the image is the same whatever the thread count or tile schedule.
 
+#include <array>
 #include <atomic>
 #include <chrono>
-#include <limits>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -14,6 +14,7 @@
 #include "render_fpu.hpp"
 #include "render_hit.hpp"
 #include "render_lighting.hpp"
+#include "render_primary_rays.hpp"
 #include "render_sampling.hpp"
 #include "render_streams.hpp"
 #include "render_surface.hpp"
@@ -60,38 +61,40 @@ void check_surface(const PreviewScene& scene, const PreviewSurface& surface) {
   }
 }
 
-/// Float planes of the output, filled pixel by pixel by the tiles.
+/// The output images, allocated once (pixels left uninitialised: every tile writes all of
+/// its pixels) and filled in place by the tiles; null planes were not asked for.
 struct FramePlanes {
-  int width, height;
-  std::vector<float> color, normal, uv, depth, albedo;
-  FramePlanes(const RenderSettings& s) : width(s.width), height(s.height) {
-    const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    color.resize(3 * pixels);
-    if (s.aovs.normal) normal.resize(3 * pixels);
-    if (s.aovs.uv) uv.resize(3 * pixels);
-    if (s.aovs.depth) depth.resize(pixels);
-    if (s.aovs.albedo) albedo.resize(3 * pixels);
+  OIIO::ImageBuf color_image, normal_image, uv_image, depth_image, albedo_image;
+  float *color = nullptr, *normal = nullptr, *uv = nullptr, *depth = nullptr, *albedo = nullptr;
+  explicit FramePlanes(const RenderSettings& s) {
+    color = allocate(color_image, s, 3);
+    if (s.aovs.normal) normal = allocate(normal_image, s, 3);
+    if (s.aovs.uv) uv = allocate(uv_image, s, 3);
+    if (s.aovs.depth) depth = allocate(depth_image, s, 1);
+    if (s.aovs.albedo) albedo = allocate(albedo_image, s, 3);
+  }
+
+ private:
+  static float* allocate(OIIO::ImageBuf& image, const RenderSettings& s, int channels) {
+    image.reset(OIIO::ImageSpec(s.width, s.height, channels, OIIO::TypeDesc::FLOAT),
+                OIIO::InitializePixels::No);
+    return static_cast<float*>(image.localpixels());
   }
 };
 
-void store3(std::vector<float>& plane, std::size_t pixel, const glm::dvec3& value) {
-  if (plane.empty()) return;
+void store3(float* plane, std::size_t pixel, const glm::dvec3& value) {
+  if (plane == nullptr) return;
   plane[3 * pixel + 0] = static_cast<float>(value.x);
   plane[3 * pixel + 1] = static_cast<float>(value.y);
   plane[3 * pixel + 2] = static_cast<float>(value.z);
 }
 
-OIIO::ImageBuf to_image(const std::vector<float>& plane, int width, int height, int channels) {
-  OIIO::ImageBuf image(OIIO::ImageSpec(width, height, channels, OIIO::TypeDesc::FLOAT));
-  image.set_pixels(image.roi(), OIIO::TypeDesc::FLOAT, plane.data());
-  return image;
-}
-
-/// Everything one worker reuses from tile to tile.
+/// Everything one worker reuses from tile to tile (no allocation per tile once warm).
 struct TileScratch {
-  std::vector<RTCRayHit> rays;
-  std::vector<CameraRay> camera_rays;
-  std::vector<int> ray_pixel;  ///< local pixel of each ray
+  CoherentContext context;
+  alignas(64) std::array<RTCRayHit, kTilePixels> rays;
+  std::array<glm::dvec2, kTilePixels> image_points;  ///< where each ray crosses the image
+  std::array<int, kTilePixels> ray_pixel;            ///< local pixel of each ray
   std::vector<SurfacePoint> points;
   std::vector<int> point_pixel;
   std::vector<std::uint64_t> seeds;
@@ -106,14 +109,16 @@ struct RenderJob {
   const PreviewSurface& surface;
   const LightRig& lights;
   const CameraModel& camera;
+  const FloatPrimaryRays& primary_rays;
   const RenderSettings& settings;
   FramePlanes& planes;
   std::atomic<std::size_t> primary{0};
   std::atomic<std::size_t> shadow{0};
 };
 
-glm::dvec3 background(const RenderJob& job, const CameraRay& ray) {
+glm::dvec3 background(const RenderJob& job, const glm::dvec2& image_point) {
   if (job.surface.environment != nullptr) {
+    const CameraRay ray = job.camera.ray(image_point.x, image_point.y);
     return glm::clamp(environment_color(*job.surface.environment, glm::normalize(ray.direction)),
                       glm::dvec3(0.0), glm::dvec3(1.0));
   }
@@ -131,50 +136,57 @@ void render_tile(RenderJob& job, const TileGrid& grid, std::size_t tile, TileScr
   glm::dvec3 sums[kTilePixels];
   std::fill(std::begin(sums), std::end(sums), glm::dvec3(0.0));
   std::size_t shadow_rays = 0;
+  const auto pixel_index = [&](int local) {
+    return static_cast<std::size_t>(y0 + local / kTileSize) * static_cast<std::size_t>(grid.width) +
+           static_cast<std::size_t>(x0 + local % kTileSize);
+  };
 
   for (int sample = 0; sample < spp; ++sample) {
-    s.rays.clear();
-    s.camera_rays.clear();
-    s.ray_pixel.clear();
+    std::size_t ray_count = 0;
     for (int j = 0; j < tile_h; ++j) {
       for (int i = 0; i < tile_w; ++i) {
         const std::uint64_t pixel_id =
             static_cast<std::uint64_t>(y0 + j) * static_cast<std::uint64_t>(grid.width) +
             static_cast<std::uint64_t>(x0 + i);
-        const glm::dvec2 offset = stratified(
-            sample, spp, hash_unit2(pixel_id, static_cast<std::uint64_t>(sample), 0x5eed));
-        CameraRay ray = job.camera.ray(x0 + i + offset.x, y0 + j + offset.y);
-        ray.ddirection_dx *= footprint_scale;
-        ray.ddirection_dy *= footprint_scale;
-        s.rays.push_back(make_ray_hit(ray.origin, ray.direction));
-        s.camera_rays.push_back(ray);
-        s.ray_pixel.push_back(j * kTileSize + i);
+        // One sample sits at the pixel centre: no jitter to hash.
+        const glm::dvec2 offset =
+            spp == 1 ? glm::dvec2(0.5)
+                     : stratified(sample, spp,
+                                  hash_unit2(pixel_id, static_cast<std::uint64_t>(sample), 0x5eed));
+        const glm::dvec2 image_point(x0 + i + offset.x, y0 + j + offset.y);
+        job.primary_rays.set(static_cast<float>(image_point.x), static_cast<float>(image_point.y),
+                             s.rays[ray_count]);
+        s.image_points[ray_count] = image_point;
+        s.ray_pixel[ray_count] = j * kTileSize + i;
+        ++ray_count;
       }
     }
-    intersect_coherent(job.data, s.rays);
+    intersect_coherent(job.data, s.context, std::span<RTCRayHit>(s.rays.data(), ray_count));
 
     s.points.clear();
     s.point_pixel.clear();
     s.seeds.clear();
-    for (std::size_t r = 0; r < s.rays.size(); ++r) {
+    for (std::size_t r = 0; r < ray_count; ++r) {
       const int local = s.ray_pixel[r];
       if (!is_hit(s.rays[r])) {
-        sums[local] += background(job, s.camera_rays[r]);
+        sums[local] += background(job, s.image_points[r]);
         if (sample == 0) {
-          const std::size_t pixel = static_cast<std::size_t>(y0 + local / kTileSize) *
-                                        static_cast<std::size_t>(grid.width) +
-                                    static_cast<std::size_t>(x0 + local % kTileSize);
+          const std::size_t pixel = pixel_index(local);
           store3(job.planes.normal, pixel, glm::dvec3(0.0));
+          store3(job.planes.uv, pixel, glm::dvec3(0.0));
+          store3(job.planes.albedo, pixel, glm::dvec3(0.0));
+          if (job.planes.depth != nullptr) job.planes.depth[pixel] = 0.0f;
         }
         continue;
       }
-      s.points.push_back(surface_point(job.data, s.rays[r].hit.primID, s.camera_rays[r],
+      // The double-precision ray (and its differentials) only where the surface needs it.
+      CameraRay ray = job.camera.ray(s.image_points[r].x, s.image_points[r].y);
+      ray.ddirection_dx *= footprint_scale;
+      ray.ddirection_dy *= footprint_scale;
+      s.points.push_back(surface_point(job.data, s.rays[r].hit.primID, ray,
                                        static_cast<double>(s.rays[r].ray.tfar)));
       s.point_pixel.push_back(local);
-      const std::uint64_t pixel_id = static_cast<std::uint64_t>(y0 + local / kTileSize) *
-                                         static_cast<std::uint64_t>(grid.width) +
-                                     static_cast<std::uint64_t>(x0 + local % kTileSize);
-      s.seeds.push_back(mix64(pixel_id) ^ static_cast<std::uint64_t>(sample));
+      s.seeds.push_back(mix64(pixel_index(local)) ^ static_cast<std::uint64_t>(sample));
     }
     s.looks.resize(s.points.size());
     s.colors.resize(s.points.size());
@@ -185,22 +197,18 @@ void render_tile(RenderJob& job, const TileGrid& grid, std::size_t tile, TileScr
       const int local = s.point_pixel[p];
       sums[local] += s.colors[p];
       if (sample != 0) continue;
-      const std::size_t pixel =
-          static_cast<std::size_t>(y0 + local / kTileSize) * static_cast<std::size_t>(grid.width) +
-          static_cast<std::size_t>(x0 + local % kTileSize);
+      const std::size_t pixel = pixel_index(local);
       store3(job.planes.normal, pixel, s.looks[p].normal);
       store3(job.planes.uv, pixel, glm::dvec3(s.points[p].uv, 0.0));
       store3(job.planes.albedo, pixel, s.looks[p].albedo);
-      if (!job.planes.depth.empty())
+      if (job.planes.depth != nullptr)
         job.planes.depth[pixel] = static_cast<float>(s.points[p].distance);
     }
   }
   for (int j = 0; j < tile_h; ++j) {
     for (int i = 0; i < tile_w; ++i) {
-      const std::size_t pixel =
-          static_cast<std::size_t>(y0 + j) * static_cast<std::size_t>(grid.width) +
-          static_cast<std::size_t>(x0 + i);
-      store3(job.planes.color, pixel, sums[j * kTileSize + i] / static_cast<double>(spp));
+      store3(job.planes.color, pixel_index(j * kTileSize + i),
+             sums[j * kTileSize + i] / static_cast<double>(spp));
     }
   }
   job.primary.fetch_add(static_cast<std::size_t>(tile_w * tile_h * spp), std::memory_order_relaxed);
@@ -220,8 +228,9 @@ PreviewFrame render_preview(const PreviewScene& scene, const PreviewSurface& sur
   check_surface(scene, surface);
   const CameraModel camera_model(camera, settings.width, settings.height);
   const auto start = std::chrono::steady_clock::now();
+  const FloatPrimaryRays primary_rays(camera_model);
   FramePlanes planes(settings);
-  RenderJob job{scene.data(), surface, lights, camera_model, settings, planes};
+  RenderJob job{scene.data(), surface, lights, camera_model, primary_rays, settings, planes};
   const TileGrid grid{settings.width, settings.height};
   tbb::task_arena arena(settings.threads == 0 ? tbb::task_arena::automatic : settings.threads);
   arena.execute([&] {
@@ -236,13 +245,11 @@ PreviewFrame render_preview(const PreviewScene& scene, const PreviewSurface& sur
                       });
   });
   PreviewFrame frame;
-  frame.color = to_image(planes.color, settings.width, settings.height, 3);
-  if (settings.aovs.normal)
-    frame.normal = to_image(planes.normal, settings.width, settings.height, 3);
-  if (settings.aovs.uv) frame.uv = to_image(planes.uv, settings.width, settings.height, 3);
-  if (settings.aovs.depth) frame.depth = to_image(planes.depth, settings.width, settings.height, 1);
-  if (settings.aovs.albedo)
-    frame.albedo = to_image(planes.albedo, settings.width, settings.height, 3);
+  frame.color = std::move(planes.color_image);
+  frame.normal = std::move(planes.normal_image);
+  frame.uv = std::move(planes.uv_image);
+  frame.depth = std::move(planes.depth_image);
+  frame.albedo = std::move(planes.albedo_image);
   frame.stats.primary_rays = job.primary.load();
   frame.stats.shadow_rays = job.shadow.load();
   frame.stats.seconds =

@@ -57,7 +57,8 @@ glm::dvec3 environment_color(const PreviewEnvironment& environment, const glm::d
   const double u = 0.5 + std::atan2(d.x, -d.z) / (2.0 * std::numbers::pi);
   const double v = 0.5 + std::asin(std::clamp(d.y, -1.0, 1.0)) / std::numbers::pi;
   float rgb[3];
-  environment.image().bilinear(0, {u, v}, rgb);
+  // Longitude wraps; latitude stops at the poles.
+  environment.image().bilinear(0, {u, v}, rgb, MipPyramid::Rows::clamp);
   return {rgb[0], rgb[1], rgb[2]};
 }
 
@@ -67,9 +68,11 @@ std::size_t light_points(const SceneData& data, const PreviewSurface& surface, c
                          std::span<glm::dvec3> colors, LightingScratch& scratch) {
   scratch.entries.clear();
   scratch.rays.clear();
-  for (std::uint32_t i = 0; i < points.size(); ++i) {
-    for (std::uint32_t k = 0; k < rig.lights.size(); ++k) {
-      const Light& light = rig.lights[k];
+  // Light-major: each light's rays form a coherent run of the stream. Every point still
+  // receives its lights' terms in light order, so the sums do not depend on this order.
+  for (std::uint32_t k = 0; k < rig.lights.size(); ++k) {
+    const Light& light = rig.lights[k];
+    for (std::uint32_t i = 0; i < points.size(); ++i) {
       switch (light.kind) {
         case LightKind::ambient:
           scratch.entries.push_back({i, k, -1, LightSample{looks[i].normal, 0.0, 1.0}});
@@ -96,7 +99,7 @@ std::size_t light_points(const SceneData& data, const PreviewSurface& surface, c
       }
     }
   }
-  occluded_coherent(data, scratch.rays);
+  occluded_coherent(data, scratch.context, scratch.rays);
 
   const Material& material = surface.material;
   for (std::size_t i = 0; i < points.size(); ++i) {

@@ -1,6 +1,7 @@
 #pragma once
 // Lighting of a batch of shading points: light samples (area lights stratified), their
-// occlusion rays traced as one coherent stream, then the Phong sum per point.
+// occlusion rays traced as one coherent stream (light by light, so neighbouring rays head
+// the same way), then the Phong sum per point.
 
 #include <span>
 #include <vector>
@@ -8,6 +9,7 @@
 #include "render_hit.hpp"
 #include "render_phong.hpp"
 #include "render_scene_data.hpp"
+#include "render_streams.hpp"
 #include "render_surface.hpp"
 #include "texgen/surfaces/preview_render.hpp"
 
@@ -23,6 +25,7 @@ struct LightingScratch {
   };
   std::vector<Entry> entries;
   std::vector<RTCRay> rays;
+  CoherentContext context;
 };
 
 /// `seeds[i]` makes point i's area-light jitter (a hash of pixel and sample index).

@@ -60,7 +60,7 @@ const float* MipPyramid::texel(const Level& level, int x, int y) const {
                        static_cast<std::size_t>(channels_)];
 }
 
-void MipPyramid::bilinear(int level_index, glm::dvec2 uv, float* out) const {
+void MipPyramid::bilinear(int level_index, glm::dvec2 uv, float* out, Rows rows) const {
   const Level& level = levels_[static_cast<std::size_t>(std::clamp(level_index, 0, levels() - 1))];
   // Texel centres at (i + 0.5) / width; v runs up, rows run down.
   const double x = uv.x * level.width - 0.5;
@@ -68,7 +68,11 @@ void MipPyramid::bilinear(int level_index, glm::dvec2 uv, float* out) const {
   const double fx = std::floor(x), fy = std::floor(y);
   const float tx = static_cast<float>(x - fx), ty = static_cast<float>(y - fy);
   const int x0 = wrap(static_cast<int>(fx), level.width), x1 = wrap(x0 + 1, level.width);
-  const int y0 = wrap(static_cast<int>(fy), level.height), y1 = wrap(y0 + 1, level.height);
+  int y0 = wrap(static_cast<int>(fy), level.height), y1 = wrap(y0 + 1, level.height);
+  if (rows == Rows::clamp) {
+    y0 = std::clamp(static_cast<int>(fy), 0, level.height - 1);
+    y1 = std::clamp(static_cast<int>(fy) + 1, 0, level.height - 1);
+  }
   const float* a = texel(level, x0, y0);
   const float* b = texel(level, x1, y0);
   const float* c = texel(level, x0, y1);

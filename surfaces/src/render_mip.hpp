@@ -21,8 +21,13 @@ class MipPyramid {
   int width(int level = 0) const { return levels_[static_cast<std::size_t>(level)].width; }
   int height(int level = 0) const { return levels_[static_cast<std::size_t>(level)].height; }
 
+  /// How rows are addressed beyond the top and bottom edges: wrap around (tiling textures)
+  /// or clamp to the edge row (lat-long maps, whose top and bottom rows are the poles).
+  enum class Rows { wrap, clamp };
+
   /// Bilinear lookup at one level (clamped to the valid range) into out[channels()].
-  void bilinear(int level, glm::dvec2 uv, float* out) const;
+  /// Columns always wrap.
+  void bilinear(int level, glm::dvec2 uv, float* out, Rows rows = Rows::wrap) const;
 
   /// Trilinear lookup: `lod` = log2 of the footprint in level-0 texels (<= 0: level 0,
   /// beyond the last level: the last level).

@@ -1,6 +1,8 @@
 // Benchmark probes: primary and shadow ray throughput without shading, through the same
-// camera, tiles and coherent streams as render_preview.
+// camera, tiles, float ray generation and coherent streams as render_preview.
 
+#include <algorithm>
+#include <array>
 #include <atomic>
 
 #include <tbb/blocked_range.h>
@@ -10,6 +12,7 @@
 
 #include "render_camera_model.hpp"
 #include "render_fpu.hpp"
+#include "render_primary_rays.hpp"
 #include "render_streams.hpp"
 #include "texgen/surfaces/preview_render.hpp"
 
@@ -19,19 +22,16 @@ namespace {
 
 using namespace render_detail;
 
-/// Traces the primary stream of every tile; `per_tile(rays)` sees the traced rays and
-/// returns what to count.
+/// Traces the primary stream of every tile; `per_tile(rays, context)` sees the traced rays
+/// and returns what to count.
 template <typename PerTile>
 std::size_t for_each_primary_stream(const PreviewScene& scene, const Camera& camera, int width,
                                     int height, int threads, PerTile per_tile) {
-  RenderSettings settings;
-  settings.width = width;
-  settings.height = height;
-  settings.threads = threads;
   if (width < 1 || height < 1 || threads < 0) {
     throw core::Error("ray probe", "needs width, height >= 1 and threads >= 0");
   }
   const CameraModel model(camera, width, height);
+  const FloatPrimaryRays primary(model);
   const TileGrid grid{width, height};
   std::atomic<std::size_t> total{0};
   tbb::task_arena arena(threads == 0 ? tbb::task_arena::automatic : threads);
@@ -40,22 +40,19 @@ std::size_t for_each_primary_stream(const PreviewScene& scene, const Camera& cam
         tbb::blocked_range<std::size_t>(0, grid.count(), 1),
         [&](const tbb::blocked_range<std::size_t>& range) {
           const FlushDenormalsScope flush;
-          std::vector<RTCRayHit> rays;
+          CoherentContext context;
+          alignas(64) std::array<RTCRayHit, kStreamSize> rays;
           std::size_t count = 0;
           for (std::size_t tile = range.begin(); tile != range.end(); ++tile) {
             const int x0 =
                 static_cast<int>(tile % static_cast<std::size_t>(grid.columns())) * kTileSize;
             const int y0 =
                 static_cast<int>(tile / static_cast<std::size_t>(grid.columns())) * kTileSize;
-            rays.clear();
-            for (int y = y0; y < std::min(y0 + kTileSize, height); ++y) {
-              for (int x = x0; x < std::min(x0 + kTileSize, width); ++x) {
-                const CameraRay ray = model.ray(x + 0.5, y + 0.5);
-                rays.push_back(make_ray_hit(ray.origin, ray.direction));
-              }
-            }
-            intersect_coherent(scene.data(), rays);
-            count += per_tile(rays);
+            const std::size_t n = primary.fill_tile(x0, y0, std::min(kTileSize, width - x0),
+                                                    std::min(kTileSize, height - y0), rays.data());
+            const std::span<RTCRayHit> stream(rays.data(), n);
+            intersect_coherent(scene.data(), context, stream);
+            count += per_tile(std::span<const RTCRayHit>(stream), context);
           }
           total.fetch_add(count, std::memory_order_relaxed);
         });
@@ -68,7 +65,7 @@ std::size_t for_each_primary_stream(const PreviewScene& scene, const Camera& cam
 std::size_t trace_primary_rays(const PreviewScene& scene, const Camera& camera, int width,
                                int height, int threads) {
   return for_each_primary_stream(scene, camera, width, height, threads,
-                                 [](const std::vector<RTCRayHit>& rays) {
+                                 [](std::span<const RTCRayHit> rays, CoherentContext&) {
                                    std::size_t hits = 0;
                                    for (const RTCRayHit& r : rays) hits += is_hit(r) ? 1 : 0;
                                    return hits;
@@ -78,24 +75,39 @@ std::size_t trace_primary_rays(const PreviewScene& scene, const Camera& camera, 
 std::size_t trace_shadow_rays(const PreviewScene& scene, const Camera& camera, int width,
                               int height, const glm::dvec3& light_position, int threads) {
   const SceneData& data = scene.data();
+  const glm::vec3 light(light_position);
+  const float offset = static_cast<float>(data.ray_offset * 10.0);
   return for_each_primary_stream(
-      scene, camera, width, height, threads, [&](const std::vector<RTCRayHit>& rays) {
-        thread_local std::vector<RTCRay> shadows;
-        shadows.clear();
+      scene, camera, width, height, threads,
+      [&](std::span<const RTCRayHit> rays, CoherentContext& context) {
+        alignas(64) std::array<RTCRay, kStreamSize> shadows;
+        std::size_t n = 0;
         for (const RTCRayHit& r : rays) {
           if (!is_hit(r)) continue;
-          const glm::dvec3 hit =
-              glm::dvec3(r.ray.org_x, r.ray.org_y, r.ray.org_z) +
-              static_cast<double>(r.ray.tfar) * glm::dvec3(r.ray.dir_x, r.ray.dir_y, r.ray.dir_z);
-          glm::dvec3 n = data.face_normals[r.hit.primID];
-          if (glm::dot(n, glm::dvec3(r.ray.dir_x, r.ray.dir_y, r.ray.dir_z)) > 0.0) n = -n;
-          const glm::dvec3 origin = hit + n * (data.ray_offset * 10.0);
-          const glm::dvec3 to_light = light_position - origin;
-          const double distance = glm::length(to_light);
-          shadows.push_back(make_ray(origin, to_light / distance, 0.0, distance));
+          const glm::vec3 direction(r.ray.dir_x, r.ray.dir_y, r.ray.dir_z);
+          const glm::vec3 hit =
+              glm::vec3(r.ray.org_x, r.ray.org_y, r.ray.org_z) + r.ray.tfar * direction;
+          glm::vec3 normal(data.face_normals[r.hit.primID]);
+          if (glm::dot(normal, direction) > 0.0f) normal = -normal;
+          const glm::vec3 origin = hit + normal * offset;
+          // Unnormalised direction to the light: the light sits at t = 1.
+          RTCRay& shadow = shadows[n++];
+          const glm::vec3 to_light = light - origin;
+          shadow.org_x = origin.x;
+          shadow.org_y = origin.y;
+          shadow.org_z = origin.z;
+          shadow.tnear = 0.0f;
+          shadow.dir_x = to_light.x;
+          shadow.dir_y = to_light.y;
+          shadow.dir_z = to_light.z;
+          shadow.time = 0.0f;
+          shadow.tfar = 1.0f;
+          shadow.mask = 0xFFFFFFFFu;
+          shadow.id = 0;
+          shadow.flags = 0;
         }
-        occluded_coherent(data, shadows);
-        return shadows.size();
+        occluded_coherent(data, context, std::span<RTCRay>(shadows.data(), n));
+        return n;
       });
 }
 

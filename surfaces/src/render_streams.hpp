@@ -2,6 +2,7 @@
 // Thin wrappers over Embree's ray calls: coherent streams (rtcIntersect1M / rtcOccluded1M
 // with RTC_INTERSECT_CONTEXT_FLAG_COHERENT) and single rays for set-up queries.
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -43,23 +44,36 @@ inline bool is_hit(const RTCRayHit& ray_hit) {
   return ray_hit.hit.geomID != RTC_INVALID_GEOMETRY_ID;
 }
 
+/// Kernel size of a stream: one 8x8 tile.
+constexpr std::size_t kStreamSize = 64;
+
+/// An intersect context flagged COHERENT, initialised once and reused for every stream a
+/// worker traces (Embree only reads it).
+class CoherentContext {
+ public:
+  CoherentContext() {
+    rtcInitIntersectContext(&context_);
+    context_.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  }
+  RTCIntersectContext* get() { return &context_; }
+
+ private:
+  RTCIntersectContext context_;
+};
+
 /// Closest hits of a coherent stream, in place.
-inline void intersect_coherent(const SceneData& data, std::span<RTCRayHit> rays) {
+inline void intersect_coherent(const SceneData& data, CoherentContext& context,
+                               std::span<RTCRayHit> rays) {
   if (rays.empty()) return;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  rtcIntersect1M(data.scene, &context, rays.data(), static_cast<unsigned>(rays.size()),
+  rtcIntersect1M(data.scene, context.get(), rays.data(), static_cast<unsigned>(rays.size()),
                  sizeof(RTCRayHit));
 }
 
 /// Occlusion of a stream, in place: an occluded ray gets tfar = -inf.
-inline void occluded_coherent(const SceneData& data, std::span<RTCRay> rays) {
+inline void occluded_coherent(const SceneData& data, CoherentContext& context,
+                              std::span<RTCRay> rays) {
   if (rays.empty()) return;
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
-  rtcOccluded1M(data.scene, &context, rays.data(), static_cast<unsigned>(rays.size()),
+  rtcOccluded1M(data.scene, context.get(), rays.data(), static_cast<unsigned>(rays.size()),
                 sizeof(RTCRay));
 }
 

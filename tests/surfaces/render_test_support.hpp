@@ -2,8 +2,12 @@
 // Helpers for the preview renderer tests: small scenes, the camera's pixel rays computed
 // independently of the renderer, and pixel access.
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <filesystem>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <OpenImageIO/imagebuf.h>
@@ -95,6 +99,32 @@ inline Light make_light(LightKind kind, double ld, double ls) {
   light.diffuse = glm::vec3(static_cast<float>(ld));
   light.specular = glm::vec3(static_cast<float>(ls));
   return light;
+}
+
+/// Every value of a float image, channels interleaved.
+inline std::vector<float> image_values(const OIIO::ImageBuf& image) {
+  std::vector<float> out(image.roi().npixels() * static_cast<std::size_t>(image.nchannels()));
+  image.get_pixels(image.roi(), OIIO::TypeDesc::FLOAT, out.data());
+  return out;
+}
+
+/// An image file read as float (8-bit files give their encoded values in [0, 1]); an
+/// uninitialised ImageBuf when the file cannot be read.
+inline OIIO::ImageBuf read_float_image(const std::filesystem::path& path) {
+  OIIO::ImageBuf image(path.string());
+  if (!image.read(0, 0, true, OIIO::TypeDesc::FLOAT)) return {};
+  return image;
+}
+
+/// The value below which `fraction` (0..1) of `values` lie (nearest rank); 0 when empty.
+inline double percentile(std::vector<double> values, double fraction) {
+  if (values.empty()) return 0.0;
+  const auto rank =
+      static_cast<std::size_t>(std::ceil(fraction * static_cast<double>(values.size())));
+  const std::size_t index = std::min(values.size() - 1, rank == 0 ? 0 : rank - 1);
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(index),
+                   values.end());
+  return values[index];
 }
 
 }  // namespace texgen::surfaces::testing
