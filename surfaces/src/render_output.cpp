@@ -42,6 +42,9 @@ void write_image(const OIIO::ImageBuf& image, const fs::path& temporary, const f
     for (float& v : values) v = srgb_encode(v);
     spec.set_format(OIIO::TypeDesc::UINT8);
     spec.attribute("oiio:ColorSpace", "sRGB");
+    // Previews are looked at, not archived: zlib level 1 writes a 512^2 frame about 4x
+    // faster than the default 6 for files about a fifth larger.
+    spec.attribute("png:compressionLevel", 1);
   } else {
     spec.set_format(OIIO::TypeDesc::FLOAT);
     spec.attribute("oiio:ColorSpace", "Linear");

@@ -23,13 +23,16 @@ inline glm::dvec2 hash_unit2(std::uint64_t a, std::uint64_t b, std::uint64_t c) 
   return {static_cast<double>(h >> 32) * kScale, static_cast<double>(h & 0xFFFFFFFFull) * kScale};
 }
 
-/// Position of sample `index` of `count` inside a unit square: cell (index % m, index / m)
-/// of an m x ceil(count / m) grid, m = ceil(sqrt(count)), jittered by `jitter` in [0,1)^2.
+/// Position of sample `index` of `count` inside a unit square: cell (index % columns,
+/// index / columns) of a rows x columns grid with rows * columns == count exactly (rows the
+/// largest divisor of count <= sqrt(count)), jittered by `jitter` in [0,1)^2. Every cell gets
+/// one sample, so the pixel average is unbiased for any count (a prime count gives strips).
 /// One sample sits at the centre.
 inline glm::dvec2 stratified(int index, int count, glm::dvec2 jitter) {
   if (count <= 1) return {0.5, 0.5};
-  const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
-  const int rows = (count + columns - 1) / columns;
+  int rows = static_cast<int>(std::floor(std::sqrt(static_cast<double>(count))));
+  while (count % rows != 0) --rows;
+  const int columns = count / rows;
   return {(index % columns + jitter.x) / columns, (index / columns + jitter.y) / rows};
 }
 

@@ -1,6 +1,7 @@
 // `texgen preview SET_DIR -o FILE`: a texture set rendered on a mesh (or the built-in sphere
 // or plane) with the Phong preview renderer; turntables and contact sheets.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -147,8 +148,9 @@ std::unique_ptr<core::Field> field_from_manifest(const nlohmann::json& manifest,
   return procedural::make_solid(generator.substr(6), parameters, options);
 }
 
-surfaces::SurfaceMesh load_mesh(const std::string& mesh) {
-  if (mesh == "sphere") return surfaces::preview_sphere_mesh();
+/// `pixels_across`: the larger image dimension; the built-in sphere is tessellated for it.
+surfaces::SurfaceMesh load_mesh(const std::string& mesh, int pixels_across) {
+  if (mesh == "sphere") return surfaces::preview_sphere_mesh_for_view(pixels_across);
   if (mesh == "plane") return surfaces::preview_plane_mesh();
   return surfaces::import_mesh(mesh);
 }
@@ -280,7 +282,7 @@ void run_preview(const PreviewRequest& request, const GlobalOptions& global) {
   }
   std::vector<Shot> shots;
   for (const std::string& name : meshes) {
-    const surfaces::SurfaceMesh mesh = load_mesh(name);
+    const surfaces::SurfaceMesh mesh = load_mesh(name, std::max(size.width, size.height));
     if (!mesh.has_uvs && !request.direct) {
       throw core::Error("mesh " + (name == "sphere" || name == "plane" ? name : mesh.source),
                         "has no uvs: run `texgen mesh` first or use --direct");

@@ -52,6 +52,11 @@ class PreviewScene {
 /// (u = 0) faces -z, away from a camera on +z.
 SurfaceMesh preview_sphere_mesh();
 
+/// The preview sphere tessellated only as finely as a view `pixels_across` pixels wide
+/// needs (>= 1): the polygonal silhouette stays within 0.1 pixel of the true circle when the
+/// sphere spans the whole view. 512 px gives 57 x 114 bands instead of 192 x 384.
+SurfaceMesh preview_sphere_mesh_for_view(int pixels_across);
+
 /// The built-in preview plane: the square [-1, 1]^2 in z = 0 facing +z, uv (0,0) at
 /// (-1,-1) and (1,1) at (1,1), as two triangles.
 SurfaceMesh preview_plane_mesh();
