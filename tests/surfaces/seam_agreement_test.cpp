@@ -389,11 +389,7 @@ TEST_P(SharedMeshAtlasSeams, MarbleSeamsMatchTheInteriorAtFullSizeAndMipLevel2) 
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryMesh, SharedMeshAtlasSeams,
-                         ::testing::Values("blobby_3cc.off", "cow.obj", "degtri_sliding.off",
-                                           "elephant-with-holes.off", "fandisk.off", "knot1.off",
-                                           "mesh_with_border.off", "sphere.off", "spot.obj",
-                                           "spot_quads.obj", "stanford-bunny.obj", "suzanne.obj"),
-                         testing::file_param_name);
+                         ::testing::ValuesIn(testing::kSharedMeshFiles), testing::file_param_name);
 
 }  // namespace
 }  // namespace texgen::surfaces

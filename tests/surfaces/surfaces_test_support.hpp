@@ -27,6 +27,13 @@ inline std::filesystem::path shared_meshes_dir() {
   return std::filesystem::path(TEXGEN_SHARED_DATA) / "meshes";
 }
 
+/// Every mesh file of ../shared/data/meshes, for tests that run on all of them
+/// (uv_atlas_shared_test.cpp fails when a new file appears without an atlas test).
+inline constexpr const char* kSharedMeshFiles[] = {
+    "blobby_3cc.off", "cow.obj",        "degtri_sliding.off",   "elephant-with-holes.off",
+    "fandisk.off",    "knot1.off",      "mesh_with_border.off", "sphere.off",
+    "spot.obj",       "spot_quads.obj", "stanford-bunny.obj",   "suzanne.obj"};
+
 /// A gtest parameter name for a file name: "stanford-bunny.obj" -> "stanford_bunny_obj".
 inline std::string file_param_name(const ::testing::TestParamInfo<const char*>& info) {
   std::string name = info.param;
