@@ -129,7 +129,8 @@ TexturedMesh texture_mesh(SurfaceMesh mesh, const core::Field& field,
     out.atlas = build_atlas(mesh, atlas_options, core::Progress::silent());
     out.atlas_seconds = seconds_since(start);
   }
-  out.uv_layout = measure_atlas(mesh, options.bake.size);
+  // build_atlas() reports measure_atlas() of the uvs it wrote: measure only imported uvs.
+  out.uv_layout = out.atlas ? *out.atlas : measure_atlas(mesh, options.bake.size);
 
   auto start = std::chrono::steady_clock::now();
   out.bake = bake_atlas(field, mesh, options.bake, threads, progress);
