@@ -113,6 +113,19 @@ class Sandbox {
   std::filesystem::path root_;
 };
 
+/// Runs `arguments` in `sandbox` and checks the error contract (non-zero exit, one stderr
+/// line starting "texgen: ", nothing written); returns the error line.
+inline std::string expect_refused(const Sandbox& sandbox, const std::string& arguments) {
+  const std::vector<std::string> before = sandbox.entries();
+  const RunResult result = sandbox.run(arguments);
+  EXPECT_NE(result.exit_code, 0) << arguments;
+  const std::vector<std::string> lines = result.error_lines();
+  EXPECT_EQ(lines.size(), 1u) << arguments << "\nstderr:\n" << result.err;
+  EXPECT_EQ(result.err.rfind("texgen: ", 0), 0u) << arguments << "\nstderr:\n" << result.err;
+  EXPECT_EQ(sandbox.entries(), before) << arguments << ": something was written";
+  return lines.empty() ? std::string() : lines.front();
+}
+
 /// A decoded image file.
 struct DecodedImage {
   std::string format;

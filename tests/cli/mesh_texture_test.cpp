@@ -22,14 +22,6 @@ const char* kOctahedron =
     "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
     "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n";
 
-void expect_one_line_error(const testing::RunResult& result, const std::string& names) {
-  EXPECT_NE(result.exit_code, 0);
-  const std::vector<std::string> lines = result.error_lines();
-  ASSERT_EQ(lines.size(), 1u) << "stderr:\n" << result.err;
-  EXPECT_EQ(lines.front().rfind("texgen: ", 0), 0u) << lines.front();
-  EXPECT_NE(lines.front().find(names), std::string::npos) << lines.front();
-}
-
 TEST(CliMeshTexture, ObjOutputHasMeshMaterialAndEveryMap) {
   Sandbox sandbox;
   sandbox.write_file("octa.off", kOctahedron);
@@ -97,9 +89,8 @@ TEST(CliMeshTexture, BadInputGivesOneLineAndWritesNothing) {
       {"mesh octa.off --texture solid:marble --set nope=1 -o out", "nope"},
   };
   for (const auto& [arguments, names] : cases) {
-    SCOPED_TRACE(arguments);
-    expect_one_line_error(sandbox.run(arguments), names);
-    EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "out")) << arguments;
+    const std::string line = testing::expect_refused(sandbox, arguments);
+    EXPECT_NE(line.find(names), std::string::npos) << arguments << ": " << line;
   }
 }
 

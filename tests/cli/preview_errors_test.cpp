@@ -8,18 +8,8 @@
 namespace texgen::cli {
 namespace {
 
+using testing::expect_refused;
 using testing::Sandbox;
-
-std::string expect_refused(const Sandbox& sandbox, const std::string& arguments) {
-  const std::vector<std::string> before = sandbox.entries();
-  const testing::RunResult result = sandbox.run(arguments);
-  EXPECT_NE(result.exit_code, 0) << arguments;
-  const std::vector<std::string> lines = result.error_lines();
-  EXPECT_EQ(lines.size(), 1u) << arguments << "\nstderr:\n" << result.err;
-  EXPECT_EQ(result.err.rfind("texgen: ", 0), 0u) << arguments << "\nstderr:\n" << result.err;
-  EXPECT_EQ(sandbox.entries(), before) << arguments << ": something was written";
-  return lines.empty() ? std::string() : lines.front();
-}
 
 struct PreviewSandbox : Sandbox {
   PreviewSandbox() { EXPECT_EQ(run("--quiet solid marble --size 16 -o set").exit_code, 0); }
