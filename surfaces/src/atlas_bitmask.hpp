@@ -63,27 +63,23 @@ class BitMask {
   /// inside the mask; width() when there is none.
   int find_clear_run(int y, int from, int length) const;
 
+  /// The first x' >= x whose bit in row y equals `value`, or a value >= width() when there is
+  /// none (bits past the row read as clear).
+  int next_bit(int x, int y, bool value) const {
+    while (x < width_) {
+      const std::uint64_t word = value ? bits_at(x, y) : ~bits_at(x, y);
+      if (word != 0) return x + std::countr_zero(word);
+      x += 64;
+    }
+    return x;
+  }
+
   /// Calls f(begin, end) for every maximal run of set bits [begin, end) in row y.
   template <typename F>
   void for_each_set_run(int y, F&& f) const {
-    int x = 0;
-    while (x < width_) {
-      while (x < width_) {  // skip clear bits
-        const std::uint64_t set = bits_at(x, y);
-        if (set == 0) {
-          x += 64;
-          continue;
-        }
-        x += std::countr_zero(set);
-        break;
-      }
-      if (x >= width_) return;
+    for (int x = next_bit(0, y, true); x < width_; x = next_bit(x, y, true)) {
       const int begin = x;
-      while (x < width_) {  // bits past the last word read as clear
-        const int ones = std::countr_one(bits_at(x, y));
-        x += ones;
-        if (ones < 64) break;
-      }
+      x = next_bit(x, y, false);
       f(begin, std::min(x, width_));
     }
   }
@@ -91,29 +87,9 @@ class BitMask {
   /// Calls f(begin, end) for every maximal run of clear bits [begin, end) in row y.
   template <typename F>
   void for_each_clear_run(int y, F&& f) const {
-    int x = 0;
-    while (x < width_) {
-      // Skip set bits.
-      while (x < width_) {
-        const std::uint64_t clear = ~bits_at(x, y);
-        if (clear == 0) {
-          x += 64;
-          continue;
-        }
-        x += std::countr_zero(clear);
-        break;
-      }
-      if (x >= width_) return;
+    for (int x = next_bit(0, y, false); x < width_; x = next_bit(x, y, false)) {
       const int begin = x;
-      while (x < width_) {
-        const std::uint64_t set = bits_at(x, y);
-        if (set == 0) {
-          x += 64;
-          continue;
-        }
-        x += std::countr_zero(set);
-        break;
-      }
+      x = next_bit(x, y, true);
       f(begin, std::min(x, width_));
     }
   }
