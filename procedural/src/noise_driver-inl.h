@@ -76,13 +76,14 @@ void BatchLoop(const NoisePlan& plan, const PointBatch& points, const SampleBatc
   const DF df;
   const std::size_t n = hn::Lanes(df);
   const bool band_limited = points.footprint != nullptr;
+  NoiseMemory<Basis> memory;
   for (std::size_t first = 0; first < points.count; first += n) {
     Positions<DF> p;
     VF<DF> footprint;
     LoadBlock(df, points, kDims, first, p, footprint);
     VF<DF> value;
     VF<DF> grad[kDims];
-    EvaluateNoise<Basis, kGrad, kPlain>(df, plan, p, footprint, band_limited, value, grad);
+    EvaluateNoise<Basis, kGrad, kPlain>(df, plan, p, footprint, band_limited, memory, value, grad);
     const std::size_t count = std::min(n, points.count - first);
     if (out.value) StoreLanes(df, value, out.value + first, count);
     if constexpr (kGrad) {

@@ -51,6 +51,44 @@ HWY_INLINE VF<DF> OctaveTerm(DF df, const FractalPlan& plan, VF<DF> n, VF<DF>& d
   return hn::Sub(term, hn::Set(df, plan.term_mean));
 }
 
+/// Whether Basis has the one-cell batch kernel (FindCorners, EvalInCell), and its corner data.
+template <class Basis>
+struct OneCellTraits {
+  static constexpr bool kEnabled = false;
+  using Corners = char;
+};
+template <class Basis>
+requires(Basis::kHasOneCellKernel) struct OneCellTraits<Basis> {
+  static constexpr bool kEnabled = true;
+  using Corners = typename Basis::Corners;
+};
+
+/// Blocks an octave goes straight to the general kernel after its one-cell kernel declined
+/// (scattered points never share cells: this keeps their cost of trying to about a tenth).
+inline constexpr int kOneCellRetryAfter = 8;
+
+/// The one-cell kernel's corner data of each octave of one fractal sum, kept from block to
+/// block of a batch (neighbouring blocks mostly share the cells of the low octaves), and how
+/// many blocks each octave still skips the kernel for.
+template <class Basis>
+struct OneCellMemory {
+  static constexpr int kSlots = OneCellTraits<Basis>::kEnabled ? kMaxOctaves : 1;
+  typename OneCellTraits<Basis>::Corners corners[kSlots];
+  int skip[kSlots] = {};
+  OneCellMemory() {
+    if constexpr (OneCellTraits<Basis>::kEnabled) {
+      for (auto& c : corners) Basis::ForgetCorners(c);
+    }
+  }
+};
+
+/// One memory for the main sum and one per warp axis.
+template <class Basis>
+struct NoiseMemory {
+  OneCellMemory<Basis> main;
+  OneCellMemory<Basis> warp[4];
+};
+
 /// One fractal sum of Basis at positions p (position units). Octaves faded out by the
 /// footprint contribute the mean of their term; octaves whose weight is 0 in every lane are
 /// skipped (frequencies grow, so all later ones are skipped too). Every lane's bits depend on
@@ -58,7 +96,8 @@ HWY_INLINE VF<DF> OctaveTerm(DF df, const FractalPlan& plan, VF<DF> n, VF<DF>& d
 /// (the common case, compiled without those branches).
 template <class Basis, bool kGrad, bool kPlain, class DF>
 HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& p, VF<DF> footprint,
-                           bool band_limited_at_run_time, VF<DF>& value, VF<DF>* grad) {
+                           bool band_limited_at_run_time, OneCellMemory<Basis>& memory,
+                           VF<DF>& value, VF<DF>* grad) {
   constexpr int kDims = Basis::kDimensions;
   const bool band_limited = !kPlain && band_limited_at_run_time;
   const DD<DF> dd;
@@ -66,6 +105,27 @@ HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& 
   VF<DF> gsum[kDims];
   TEXGEN_NOISE_UNROLL
   for (int a = 0; a < kDims; ++a) gsum[a] = hn::Zero(df);
+
+  // Blocks whose lanes share a lattice cell skip the per-lane hashing (the same bits). Their
+  // cells are found for every octave first, in scalar code, so the vector work never waits.
+  using OneCell = OneCellTraits<Basis>;
+  auto& corners = memory.corners;
+  bool one_cell = false;
+  int uniform_axes = 0;
+  if constexpr (OneCell::kEnabled) {
+    one_cell = kPlain || !plan.periodic;
+    if (one_cell) {
+      uniform_axes = LaneUniformAxes(df, p);
+      double p0[kDims], q0[kDims];
+      for (int a = 0; a < kDims; ++a) p0[a] = hn::GetLane(p.lo[a]);
+      for (int k = 0; k < plan.octave_count; ++k) {
+        if (memory.skip[k] > 0) continue;
+        const OctavePlan& octave = plan.octaves[static_cast<std::size_t>(k)];
+        for (int a = 0; a < kDims; ++a) q0[a] = p0[a] * octave.frequency;
+        Basis::FindCorners(q0, octave.key, uniform_axes, corners[k]);
+      }
+    }
+  }
 
   for (int k = 0; k < plan.octave_count; ++k) {
     const OctavePlan& octave = plan.octaves[static_cast<std::size_t>(k)];
@@ -87,8 +147,19 @@ HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& 
     }
     VF<DF> n = hn::Zero(df);
     VF<DF> dn[kDims];
-    Basis::template Eval<kGrad, !kPlain>(df, plan, BroadcastOctave<!kPlain>(df, plan, octave), q, n,
-                                         dn);
+    bool evaluated = false;
+    if constexpr (OneCell::kEnabled) {
+      if (one_cell && memory.skip[k] > 0) {
+        --memory.skip[k];
+      } else if (one_cell) {
+        evaluated = Basis::template EvalInCell<kGrad>(df, corners[k], uniform_axes, q, n, dn);
+        if (!evaluated) memory.skip[k] = kOneCellRetryAfter;
+      }
+    }
+    if (!evaluated) {
+      Basis::template Eval<kGrad, !kPlain>(df, plan, BroadcastOctave<!kPlain>(df, plan, octave), q,
+                                           n, dn);
+    }
 
     VF<DF> dscale;
     const auto contribution = hn::Mul(amplitude, OctaveTerm(df, plan, n, dscale));
@@ -116,10 +187,12 @@ HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& 
 /// Gradient by the chain rule: grad = (I + a J_W)^T grad f(p').
 template <class Basis, bool kGrad, bool kPlain, class DF>
 HWY_INLINE void EvaluateNoise(DF df, const NoisePlan& plan, Positions<DF> p, VF<DF> footprint,
-                              bool band_limited, VF<DF>& value, VF<DF>* grad) {
+                              bool band_limited, NoiseMemory<Basis>& memory, VF<DF>& value,
+                              VF<DF>* grad) {
   constexpr int kDims = Basis::kDimensions;
   if (!plan.warped) {
-    FractalSum<Basis, kGrad, kPlain>(df, plan.main, p, footprint, band_limited, value, grad);
+    FractalSum<Basis, kGrad, kPlain>(df, plan.main, p, footprint, band_limited, memory.main, value,
+                                     grad);
     return;
   }
   const DD<DF> dd;
@@ -130,12 +203,13 @@ HWY_INLINE void EvaluateNoise(DF df, const NoisePlan& plan, Positions<DF> p, VF<
   for (int i = 0; i < kDims; ++i) {
     VF<DF> w;
     FractalSum<Basis, kGrad, kPlain>(df, plan.warp[static_cast<std::size_t>(i)], p, footprint,
-                                     band_limited, w, jacobian[i]);
+                                     band_limited, memory.warp[i], w, jacobian[i]);
     warped.lo[i] = hn::Add(p.lo[i], hn::Mul(amplitude, PromoteLower(df, w)));
     warped.hi[i] = hn::Add(p.hi[i], hn::Mul(amplitude, PromoteUpper(df, w)));
   }
   VF<DF> g[kDims];
-  FractalSum<Basis, kGrad, kPlain>(df, plan.main, warped, footprint, band_limited, value, g);
+  FractalSum<Basis, kGrad, kPlain>(df, plan.main, warped, footprint, band_limited, memory.main,
+                                   value, g);
   if constexpr (kGrad) {
     const auto a = hn::Set(df, plan.warp_amplitude_f);
     TEXGEN_NOISE_UNROLL

@@ -10,6 +10,7 @@
 
 #include <type_traits>
 
+#include "noise_gradient_cell-inl.h"
 #include "noise_interp-inl.h"
 #include "noise_lattice-inl.h"
 #include "noise_simd-inl.h"
@@ -44,14 +45,6 @@ HWY_INLINE VF<DF> GradientDot2(DF df, VU<DF> hash, const VF<DF>* p, VF<DF>* g) {
   }
   return hn::Add(hn::Xor(u, s1), hn::Xor(hn::Add(v, v), s2));
 }
-
-/// Perlin's reference 3D gradients (12 edges of the cube padded to 16), indexed by h.
-alignas(64) inline constexpr float kGradient3X[16] = {1, -1, 1, -1, 1, -1, 1,  -1,
-                                                      0, 0,  0, 0,  1, 0,  -1, 0};
-alignas(64) inline constexpr float kGradient3Y[16] = {1, 1,  -1, -1, 0, 0,  0, 0,
-                                                      1, -1, 1,  -1, 1, -1, 1, -1};
-alignas(64) inline constexpr float kGradient3Z[16] = {0, 0, 0,  0,  1, 1, -1, -1,
-                                                      1, 1, -1, -1, 0, 1, 0,  -1};
 
 /// Perlin's reference 3D gradient choice from the top 4 hash bits; the dot product is
 /// g.x x + g.y y + g.z z on every target (so every target gives the same bits). 16-lane AVX3
@@ -167,6 +160,30 @@ HWY_INLINE void LatticeCorners(DF df, const FractalPlan& plan, const OctaveLanes
 template <int kDims>
 struct GradientBasis {
   static constexpr int kDimensions = kDims;
+  /// Batch blocks whose lanes share a lattice cell can take FindCorners + EvalInCell (3D).
+  static constexpr bool kHasOneCellKernel = kDims == 3;
+  using Corners = CellCorners;
+
+  /// FindCellCorners: lane 0's cell at lattice coordinates q0 (kept if `out` holds already).
+  static HWY_INLINE void FindCorners(const double* q0, std::uint32_t key, int uniform_axes,
+                                     Corners& out) {
+    FindCellCorners(q0, key, uniform_axes, out);
+  }
+  /// Marks `corners` as holding nothing yet.
+  static void ForgetCorners(Corners& corners) { corners.uniform_axes = -1; }
+
+  /// Eval's result for a batch block (one octave, no periodic axis) whose lanes all lie in the
+  /// cell of `corners` (FindCellCorners of lane 0); false, computing nothing, when they do not.
+  /// `uniform_axes` from LaneUniformAxes of the block's positions.
+  template <bool kGrad, class DF>
+  static HWY_INLINE bool EvalInCell(DF df, const CellCorners& corners, int uniform_axes,
+                                    const Positions<DF>& q, VF<DF>& value, VF<DF>* grad) {
+    if constexpr (kDims == 3) {
+      return GradientInCell<kGrad>(df, corners, uniform_axes, q, value, grad);
+    } else {
+      return false;
+    }
+  }
 
   template <bool kGrad, bool kPeriodic, class DF>
   static HWY_INLINE void Eval(DF df, const FractalPlan& plan, const OctaveLanes<DF>& octave,
@@ -197,20 +214,11 @@ struct GradientBasis {
         for (int a = 0; a < kDims; ++a) corner_grad[a][c] = g[a];
       }
     }
-    const auto scale = hn::Set(df, kGradientNoiseScale<kDims>);
-    if constexpr (!kGrad) {
-      value = Multilinear<kDims>(dots, fade);
-      if constexpr (kDims != 3) value = hn::Mul(value, scale);
-    } else {
-      VF<DF> dfade[kDims];
-      value = MultilinearWithDerivatives<kDims>(dots, fade, dfade);
-      TEXGEN_NOISE_UNROLL
-      for (int a = 0; a < kDims; ++a) {
-        grad[a] = hn::Add(Multilinear<kDims>(corner_grad[a], fade),
-                          hn::Mul(FadeDerivative(df, t[a]), dfade[a]));
-      }
-      if constexpr (kDims != 3) {
-        value = hn::Mul(value, scale);
+    BlendGradientCorners<kDims, kGrad>(df, dots, corner_grad, fade, t, value, grad);
+    if constexpr (kDims != 3) {
+      const auto scale = hn::Set(df, kGradientNoiseScale<kDims>);
+      value = hn::Mul(value, scale);
+      if constexpr (kGrad) {
         TEXGEN_NOISE_UNROLL
         for (int a = 0; a < kDims; ++a) grad[a] = hn::Mul(grad[a], scale);
       }

@@ -52,6 +52,22 @@ struct Positions {
   VD<DF> hi[4];
 };
 
+/// Bit a set: every lane of axis a of `p` holds the same number (a row of a texture on a plane
+/// of constant z has y and z the same in every lane). Only y and z are looked at.
+template <class DF>
+HWY_INLINE int LaneUniformAxes(DF df, const Positions<DF>& p) {
+  const DD<DF> dd;
+  (void)df;
+  int uniform = 0;
+  for (int a = 1; a < 3; ++a) {
+    const auto first = hn::Set(dd, hn::GetLane(p.lo[a]));
+    if (hn::AllTrue(dd, hn::Eq(p.lo[a], first)) && hn::AllTrue(dd, hn::Eq(p.hi[a], first))) {
+      uniform |= 1 << a;
+    }
+  }
+  return uniform;
+}
+
 /// floor() that keeps the sign of zero on every target (EMU128's Floor turns -0 into +0).
 template <class V>
 HWY_INLINE V FloorExact(V v) {

@@ -1,0 +1,266 @@
+// Internal: 3D gradient noise for a block of lanes that all lie in one lattice cell (the
+// common case when a batch walks a texture: at 1024 px and 64 cells per unit a cell is 16
+// pixels wide). The corner hashes and gradients are then the same for every lane, so they are
+// computed once in scalar code and the vector work is the per-lane fraction, fade, dot and
+// blend; axes that hold one number in every lane (y and z along a row of a texture on a plane)
+// are scalars throughout. Every lane gets the same bits as GradientBasis<3>::Eval gives it.
+// Per-target header.
+
+#if defined(TEXGEN_NOISE_GRADIENT_CELL_INL_H_) == defined(HWY_TARGET_TOGGLE)
+#ifdef TEXGEN_NOISE_GRADIENT_CELL_INL_H_
+#undef TEXGEN_NOISE_GRADIENT_CELL_INL_H_
+#else
+#define TEXGEN_NOISE_GRADIENT_CELL_INL_H_
+#endif
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+
+#include "noise_interp-inl.h"
+#include "noise_lattice-inl.h"
+#include "noise_plan.h"
+#include "noise_simd-inl.h"
+
+HWY_BEFORE_NAMESPACE();
+namespace texgen::procedural::detail::HWY_NAMESPACE {
+
+/// Perlin's reference 3D gradients (12 edges of the cube padded to 16), indexed by h.
+alignas(64) inline constexpr float kGradient3X[16] = {1, -1, 1, -1, 1, -1, 1,  -1,
+                                                      0, 0,  0, 0,  1, 0,  -1, 0};
+alignas(64) inline constexpr float kGradient3Y[16] = {1, 1,  -1, -1, 0, 0,  0, 0,
+                                                      1, -1, 1,  -1, 1, -1, 1, -1};
+alignas(64) inline constexpr float kGradient3Z[16] = {0, 0, 0,  0,  1, 1, -1, -1,
+                                                      1, 1, -1, -1, 0, 1, 0,  -1};
+
+/// Gradient noise from its corner dots (value) and corner gradients (grad, when kGrad) with the
+/// fades of fractions t: the blend every gradient kernel shares. Overwrites dots and
+/// corner_grad.
+template <int kDims, bool kGrad, class DF>
+HWY_INLINE void BlendGradientCorners(DF df, VF<DF>* dots, VF<DF> (*corner_grad)[1 << kDims],
+                                     const VF<DF>* fade, const VF<DF>* t, VF<DF>& value,
+                                     VF<DF>* grad) {
+  if constexpr (!kGrad) {
+    (void)df, (void)corner_grad, (void)t, (void)grad;
+    value = Multilinear<kDims>(dots, fade);
+  } else {
+    VF<DF> dfade[kDims];
+    value = MultilinearWithDerivatives<kDims>(dots, fade, dfade);
+    TEXGEN_NOISE_UNROLL
+    for (int a = 0; a < kDims; ++a) {
+      grad[a] = hn::Add(Multilinear<kDims>(corner_grad[a], fade),
+                        hn::Mul(FadeDerivative(df, t[a]), dfade[a]));
+    }
+  }
+}
+
+/// Byte stride between the product vectors of GradientInOneCell (at least one vector).
+inline constexpr std::size_t kProductStride = HWY_MAX_BYTES;
+
+/// Which product a gradient component c in {+1, -1, 0} makes with an offset o (o, -o or 0 o),
+/// as a byte offset into that axis' three product vectors. Indexed by Perlin's gradient number
+/// (top 4 hash bits), per axis.
+struct GradientProducts {
+  std::uint16_t offset[3];  ///< byte offset of the product vector
+  std::uint8_t code[3];     ///< 0: +1, 1: -1, 2: 0
+};
+inline constexpr std::uint8_t ProductCode(float component) {
+  return component > 0.0f ? 0 : (component < 0.0f ? 1 : 2);
+}
+inline constexpr std::uint16_t ProductOffset(float component) {
+  return static_cast<std::uint16_t>(ProductCode(component) * kProductStride);
+}
+inline constexpr GradientProducts ProductOffsets(int h) {
+  return {
+      {ProductOffset(kGradient3X[h]), ProductOffset(kGradient3Y[h]), ProductOffset(kGradient3Z[h])},
+      {ProductCode(kGradient3X[h]), ProductCode(kGradient3Y[h]), ProductCode(kGradient3Z[h])}};
+}
+inline constexpr GradientProducts kGradient3Products[16] = {
+    ProductOffsets(0),  ProductOffsets(1),  ProductOffsets(2),  ProductOffsets(3),
+    ProductOffsets(4),  ProductOffsets(5),  ProductOffsets(6),  ProductOffsets(7),
+    ProductOffsets(8),  ProductOffsets(9),  ProductOffsets(10), ProductOffsets(11),
+    ProductOffsets(12), ProductOffsets(13), ProductOffsets(14), ProductOffsets(15)};
+
+/// The product vector `offset` bytes into `first` (an offset from kGradient3Products).
+template <class DF>
+HWY_INLINE VF<DF> LoadProduct(DF df, const unsigned char* first, std::uint16_t offset) {
+  return hn::Load(df, reinterpret_cast<const float*>(first + offset));
+}
+
+/// The two lattice keys of one axis for the lower index `f` (an exact integer, |f| < 2^51),
+/// exactly as SplitAxis computes them in every lane (aperiodic axes).
+struct CellAxisKeys {
+  std::uint32_t k0, k1;
+};
+inline CellAxisKeys ScalarAxisKeys(double f, std::size_t axis, std::uint32_t base) {
+  const auto bits = std::bit_cast<std::uint64_t>(f + kMagic);
+  const auto low = static_cast<std::uint32_t>(bits);
+  const auto high = static_cast<std::uint32_t>(bits >> 32);
+  CellAxisKeys keys;
+  keys.k0 = low * kPrimeLow[axis] + high * kPrimeHigh[axis] + base;
+  keys.k1 = keys.k0 + kPrimeLow[axis] + (low == 0xFFFFFFFFu ? kPrimeHigh[axis] : 0u);
+  return keys;
+}
+
+/// Fade() of one number, with the same operations in the same order (the same bits).
+inline float FadeOf(float t, float t_minus_one) {
+  const float w = t_minus_one;
+  const float inner = 1.0f - w * (3.0f - 6.0f * w);
+  return t * t * t * inner;
+}
+
+/// What one octave's lattice cell gives every lane of a block, from lane 0 alone: computed in
+/// scalar code for all octaves before any vector work, so the vector pass does not wait on it.
+struct CellCorners {
+  double cell[3];           ///< floor of lane 0's lattice coordinate, per axis
+  double q0[3];             ///< lane 0's lattice coordinate (what the rest was found from)
+  int uniform_axes;         ///< LaneUniformAxes bits it was found for; -1: nothing yet
+  int gradient[8];          ///< Perlin's gradient number of each corner
+  float fraction[3];        ///< lane 0's fraction (used on lane-uniform axes)
+  float fade[3];            ///< its fade
+  float products[3][2][3];  ///< [axis][offset t, t - 1][times +1, -1, 0]
+  bool in_cell;             ///< the lane-uniform fractions are below 1 (not rounded up)
+};
+
+/// Whether `known` (found by FindCellCorners for the same octave) also holds for lattice
+/// coordinates q0: the same cell, and the same coordinate on every lane-uniform axis.
+HWY_INLINE bool SameCellCorners(const CellCorners& known, const double* q0, int uniform_axes) {
+  if (known.uniform_axes != uniform_axes) return false;
+  for (int a = 0; a < 3; ++a) {
+    const bool same =
+        (uniform_axes & (1 << a)) ? q0[a] == known.q0[a] : std::floor(q0[a]) == known.cell[a];
+    if (!same) return false;
+  }
+  return true;
+}
+
+/// CellCorners of lattice coordinates q0 (lane 0's position times the octave's frequency), with
+/// the octave's seed key; `uniform_axes` as LaneUniformAxes. Keeps `out` when it already holds.
+HWY_INLINE void FindCellCorners(const double* q0, std::uint32_t octave_key, int uniform_axes,
+                                CellCorners& out) {
+  constexpr int kDims = 3;
+  if (SameCellCorners(out, q0, uniform_axes)) return;
+  CellAxisKeys axis_keys[kDims];
+  out.uniform_axes = uniform_axes;
+  out.in_cell = true;
+  for (int a = 0; a < kDims; ++a) {
+    out.q0[a] = q0[a];
+    out.cell[a] = std::floor(q0[a]);
+    axis_keys[a] =
+        ScalarAxisKeys(out.cell[a], static_cast<std::size_t>(a), a == 0 ? octave_key : 0u);
+    if (!(uniform_axes & (1 << a))) continue;
+    // q - floor(q) is exact in double, as in SplitAxis; only the conversion rounds.
+    const float t = static_cast<float>(q0[a] - out.cell[a]);
+    out.in_cell = out.in_cell && t < 1.0f;  // false for NaN too
+    const float offset[2] = {t, t - 1.0f};
+    out.fraction[a] = t;
+    out.fade[a] = FadeOf(offset[0], offset[1]);
+    for (int o = 0; o < 2; ++o) {
+      out.products[a][o][0] = offset[o];
+      out.products[a][o][1] = -offset[o];
+      out.products[a][o][2] = 0.0f * offset[o];
+    }
+  }
+  // CornerKeys' XOR and MixCorner's multiply; the gradient number is the top 4 bits.
+  for (int c = 0; c < 8; ++c) {
+    const std::uint32_t key = ((c & 1) ? axis_keys[0].k1 : axis_keys[0].k0) ^
+                              ((c & 2) ? axis_keys[1].k1 : axis_keys[1].k0) ^
+                              ((c & 4) ? axis_keys[2].k1 : axis_keys[2].k0);
+    out.gradient[c] = static_cast<int>((key * kHashMultiplier) >> 28);
+  }
+}
+
+/// 3D gradient noise (value, and the lattice-coordinate gradient when kGrad) of a block at
+/// lattice coordinates q whose lanes all lie in `corners`' cell; false, computing nothing, when
+/// some lane does not. Axes y (kUniformY) and z (kUniformZ) hold one number in every lane, so
+/// their fractions, fades and products are the scalars of `corners`, broadcast where used.
+template <bool kGrad, bool kUniformY, bool kUniformZ, class DF>
+HWY_INLINE bool GradientInCellOf(DF df, const CellCorners& corners, const Positions<DF>& q,
+                                 VF<DF>& value, VF<DF>* grad) {
+  const DD<DF> dd;
+  const DU<DF> du;
+  constexpr int kDims = 3;
+  constexpr int kCorners = 8;
+  constexpr bool kUniform[kDims] = {false, kUniformY, kUniformZ};
+  if (!corners.in_cell) return false;
+  VF<DF> t[kDims];
+  auto largest = hn::Zero(du);
+  TEXGEN_NOISE_UNROLL
+  for (int a = 0; a < kDims; ++a) {
+    if (kUniform[a]) {
+      t[a] = hn::Set(df, corners.fraction[a]);
+      continue;
+    }
+    // Where floor(q) is the cell, q - cell is SplitAxis' fraction bit for bit.
+    const auto f = hn::Set(dd, corners.cell[a]);
+    t[a] = DemoteHalves(df, hn::Sub(q.lo[a], f), hn::Sub(q.hi[a], f));
+    largest = hn::Max(largest, hn::BitCast(du, t[a]));
+  }
+  // Every fraction in [0, 1): as unsigned bits below those of 1.0f (negatives, -0 and NaN are
+  // above). A fraction rounded up to 1.0f also sends the block to the general kernel.
+  if (!hn::AllTrue(du, hn::Lt(largest, hn::Set(du, 0x3F800000u)))) return false;
+
+  // products[a][o][k]: offset o (0: t, 1: t - 1) of axis a times +1, -1 or 0 (k = 0, 1, 2),
+  // exactly as GradientDot3 multiplies them; a corner's dot is then two additions in the same
+  // order.
+  constexpr std::size_t kSlot = kProductStride / sizeof(float);
+  alignas(64) float products[kDims][2][3][kSlot];
+  VF<DF> fade[kDims];
+  const auto zero = hn::Zero(df);
+  TEXGEN_NOISE_UNROLL
+  for (int a = 0; a < kDims; ++a) {
+    if (kUniform[a]) {
+      fade[a] = hn::Set(df, corners.fade[a]);
+      continue;
+    }
+    const VF<DF> offset[2] = {t[a], hn::Sub(t[a], hn::Set(df, 1.0f))};
+    fade[a] = Fade(df, offset[0], offset[1]);
+    TEXGEN_NOISE_UNROLL
+    for (int o = 0; o < 2; ++o) {
+      hn::Store(offset[o], df, products[a][o][0]);
+      hn::Store(hn::Neg(offset[o]), df, products[a][o][1]);
+      hn::Store(hn::Mul(zero, offset[o]), df, products[a][o][2]);
+    }
+  }
+  const auto product = [&](int a, int c, const GradientProducts& code) {
+    const int o = (c >> a) & 1;
+    if (kUniform[a]) return hn::Set(df, corners.products[a][o][code.code[a]]);
+    return LoadProduct(df, reinterpret_cast<const unsigned char*>(products[a][o][0]),
+                       code.offset[a]);
+  };
+  VF<DF> dots[kCorners];
+  VF<DF> corner_grad[kDims][kCorners];
+  TEXGEN_NOISE_UNROLL
+  for (int c = 0; c < kCorners; ++c) {
+    const GradientProducts& code = kGradient3Products[corners.gradient[c]];
+    dots[c] = hn::Add(hn::Add(product(0, c, code), product(1, c, code)), product(2, c, code));
+    if constexpr (kGrad) {
+      corner_grad[0][c] = hn::Set(df, kGradient3X[corners.gradient[c]]);
+      corner_grad[1][c] = hn::Set(df, kGradient3Y[corners.gradient[c]]);
+      corner_grad[2][c] = hn::Set(df, kGradient3Z[corners.gradient[c]]);
+    }
+  }
+  BlendGradientCorners<kDims, kGrad>(df, dots, corner_grad, fade, t, value, grad);
+  return true;
+}
+
+/// GradientInCellOf for the lane-uniform axes `uniform_axes` (LaneUniformAxes' bits).
+template <bool kGrad, class DF>
+HWY_INLINE bool GradientInCell(DF df, const CellCorners& corners, int uniform_axes,
+                               const Positions<DF>& q, VF<DF>& value, VF<DF>* grad) {
+  switch (uniform_axes) {
+    case 0:
+      return GradientInCellOf<kGrad, false, false>(df, corners, q, value, grad);
+    case 2:
+      return GradientInCellOf<kGrad, true, false>(df, corners, q, value, grad);
+    case 4:
+      return GradientInCellOf<kGrad, false, true>(df, corners, q, value, grad);
+    default:
+      return GradientInCellOf<kGrad, true, true>(df, corners, q, value, grad);
+  }
+}
+
+}  // namespace texgen::procedural::detail::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#endif  // include guard toggle
