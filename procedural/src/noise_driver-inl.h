@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "hwy/cache_control.h"
 #include "noise_fractal-inl.h"
 #include "noise_plan.h"
 #include "noise_simd-inl.h"
@@ -20,6 +21,8 @@ namespace texgen::procedural::detail::HWY_NAMESPACE {
 
 /// The largest vector any target uses, in float lanes.
 inline constexpr std::size_t kMaxLanes = 64;
+/// Points ahead of the current block whose positions LoadBlock prefetches.
+inline constexpr std::size_t kPrefetchAhead = 64;
 
 /// Loads N lanes of positions from the batch starting at `first`; past the end of the batch
 /// the last point is repeated (so padding never forces extra octaves).
@@ -34,6 +37,9 @@ HWY_INLINE void LoadBlock(DF df, const PointBatch& points, int dims, std::size_t
     for (int a = 0; a < dims; ++a) {
       p.lo[a] = hn::LoadU(dd, axes[a] + first);
       p.hi[a] = hn::LoadU(dd, axes[a] + first + half);
+      // A block takes hundreds of cycles: fetching a few blocks ahead hides the memory latency
+      // that sequential prefetching alone left in (measured on 24 MB of points).
+      if (first + kPrefetchAhead < points.count) hwy::Prefetch(axes[a] + first + kPrefetchAhead);
     }
     footprint = points.footprint ? hn::LoadU(df, points.footprint + first) : hn::Zero(df);
     return;
