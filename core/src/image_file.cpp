@@ -26,6 +26,11 @@ void write_image_file(const OIIO::ImageBuf& image, const std::filesystem::path& 
   OIIO::ImageSpec spec = image.spec();
   spec.set_format(format.pixel_type);
   spec.attribute("oiio:ColorSpace", format.color_space);
+  if (format.format_name == "png") {
+    // zlib level 3 instead of the default 6: measured at 2048^2, about half the encode time
+    // for maps ~2-25% larger.
+    spec.attribute("png:compressionLevel", 3);
+  }
   if (format.format_name == "openexr") {
     spec.attribute("compression", "zip");
     spec.attribute("DateTime", "");  // otherwise OIIO stamps the time: same input, same bytes
