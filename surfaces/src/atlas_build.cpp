@@ -16,6 +16,7 @@
 #include "atlas_layout.hpp"
 #include "atlas_lscm.hpp"
 #include "atlas_metrics.hpp"
+#include "atlas_overlap.hpp"
 #include "atlas_packing.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/surfaces/uv_atlas.hpp"
@@ -46,7 +47,8 @@ void check_options(const AtlasOptions& o, const std::string& subject) {
   }
 }
 
-// Flattens one chart; false when it has to be split (flipped, over-stretched or unsolvable).
+// Flattens one chart; false when it has to be split (flipped, folded over itself,
+// over-stretched or unsolvable).
 bool flatten_chart(const detail::AtlasFaces& table, ChartLayout& layout, double max_stretch) {
   if (layout.faces.size() == 1) {
     detail::flatten_single_face(table, layout);
@@ -56,7 +58,8 @@ bool flatten_chart(const detail::AtlasFaces& table, ChartLayout& layout, double 
   if (!detail::flatten_lscm(table, layout)) return false;
   detail::normalize_chart(table, layout);
   const detail::ChartQuality quality = detail::measure_chart(table, layout);
-  return quality.finite && quality.flipped == 0 && quality.stretch.l2_stretch() <= max_stretch;
+  return quality.finite && quality.flipped == 0 && quality.stretch.l2_stretch() <= max_stretch &&
+         !detail::chart_boundary_crosses_itself(layout);
 }
 
 // Flattens every chart, splitting failures and redoing their parts until all are valid.
