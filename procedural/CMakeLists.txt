@@ -9,6 +9,7 @@ target_link_libraries(texgen_procedural
 # Presets ship beside the sources; the CLI finds them by name.
 target_compile_definitions(texgen_procedural PRIVATE
   TEXGEN_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/presets")
-# The gradient kernels at -O3 (same bits: no fast-math, no contraction): +10% on
-# `texgen bench noise` batch figures, measured against -O2 in the same session.
-set_source_files_properties(src/noise_kernels_gradient.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+# The gradient kernels at -O3 in optimised builds (same bits: no fast-math, no contraction):
+# +10% on `texgen bench noise` batch figures, measured against -O2 in the same session.
+set_source_files_properties(src/noise_kernels_gradient.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
