@@ -122,7 +122,7 @@ HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& 
         if (memory.skip[k] > 0) continue;
         const OctavePlan& octave = plan.octaves[static_cast<std::size_t>(k)];
         for (int a = 0; a < kDims; ++a) q0[a] = p0[a] * octave.frequency;
-        Basis::FindCorners(q0, octave.key, uniform_axes, corners[k]);
+        Basis::template FindCorners<kGrad>(q0, octave.key, uniform_axes, corners[k]);
       }
     }
   }

@@ -11,6 +11,7 @@
 #include <type_traits>
 
 #include "noise_gradient_cell-inl.h"
+#include "noise_gradient_sides-inl.h"
 #include "noise_interp-inl.h"
 #include "noise_lattice-inl.h"
 #include "noise_simd-inl.h"
@@ -46,11 +47,11 @@ HWY_INLINE VF<DF> GradientDot2(DF df, VU<DF> hash, const VF<DF>* p, VF<DF>* g) {
   return hn::Add(hn::Xor(u, s1), hn::Xor(hn::Add(v, v), s2));
 }
 
-/// Perlin's reference 3D gradient choice from the top 4 hash bits; the dot product is
-/// g.x x + g.y y + g.z z on every target (so every target gives the same bits). 16-lane AVX3
-/// vectors look the components up in registers; other vectors select them.
-template <bool kGrad, class DF>
-HWY_INLINE VF<DF> GradientDot3(DF df, VU<DF> hash, const VF<DF>* p, VF<DF>* g) {
+/// Perlin's reference 3D gradient choice from the top 4 hash bits, its components in g (the
+/// same numbers on every target). 16-lane AVX3 vectors look them up in registers; other
+/// vectors select them.
+template <class DF>
+HWY_INLINE void Gradient3Of(DF df, VU<DF> hash, VF<DF>* g) {
   const DI<DF> di;
   const auto bits = hn::ShiftRight<28>(hash);
   VF<DF> gx, gy, gz;
@@ -77,12 +78,9 @@ HWY_INLINE VF<DF> GradientDot3(DF df, VU<DF> hash, const VF<DF>* p, VF<DF>* g) {
     gy = hn::Add(hn::IfThenZeroElse(u_is_x, su), hn::IfThenElseZero(v_is_y, sv));
     gz = hn::IfThenZeroElse(hn::Or(v_is_x, v_is_y), sv);
   }
-  if constexpr (kGrad) {
-    g[0] = gx;
-    g[1] = gy;
-    g[2] = gz;
-  }
-  return hn::Add(hn::Add(hn::Mul(gx, p[0]), hn::Mul(gy, p[1])), hn::Mul(gz, p[2]));
+  g[0] = gx;
+  g[1] = gy;
+  g[2] = gz;
 }
 
 /// 32 edge gradients of the tesseract (one zero component, three ±1), top 5 hash bits.
@@ -113,16 +111,53 @@ HWY_INLINE VF<DF> GradientDot4(DF df, VU<DF> hash, const VF<DF>* p, VF<DF>* g) {
   return hn::Add(hn::Add(hn::Xor(u, s1), hn::Xor(v, s2)), hn::Xor(w, s3));
 }
 
-template <int kDims, bool kGrad, class DF>
-HWY_INLINE VF<DF> GradientDot(DF df, VU<DF> hash, const VF<DF>* p, VF<DF>* g) {
-  if constexpr (kDims == 2) return GradientDot2<kGrad>(df, hash, p, g);
-  if constexpr (kDims == 3) return GradientDot3<kGrad>(df, hash, p, g);
-  if constexpr (kDims == 4) return GradientDot4<kGrad>(df, hash, p, g);
+/// Dot product of Perlin's 3D gradient with the offset p: g.x x + g.y y + g.z z (simplex noise's
+/// corners; the 3D gradient noise blends the parts of its dots, EvalCell3).
+template <bool kGrad, class DF>
+HWY_INLINE VF<DF> GradientDot3(DF df, VU<DF> hash, const VF<DF>* p, VF<DF>* g) {
+  VF<DF> c[3];
+  Gradient3Of(df, hash, c);
+  if constexpr (kGrad) {
+    for (int a = 0; a < 3; ++a) g[a] = c[a];
+  }
+  return hn::Add(hn::Add(hn::Mul(c[0], p[0]), hn::Mul(c[1], p[1])), hn::Mul(c[2], p[2]));
 }
 
-/// Scale bringing each dimension's gradient noise to about [-1, 1].
+template <int kDims, bool kGrad, class DF>
+HWY_INLINE VF<DF> GradientDot(DF df, VU<DF> hash, const VF<DF>* p, VF<DF>* g) {
+  if constexpr (kDims == 2) {
+    return GradientDot2<kGrad>(df, hash, p, g);
+  } else if constexpr (kDims == 3) {
+    return GradientDot3<kGrad>(df, hash, p, g);
+  } else {
+    return GradientDot4<kGrad>(df, hash, p, g);
+  }
+}
+
+/// Gradient noise from its corner dots (value) and corner gradients (grad, when kGrad) with the
+/// fades of fractions t: Perlin's multilinear blend (2D and 4D; 3D regroups it, see
+/// noise_gradient_sides-inl.h). Overwrites dots and corner_grad.
+template <int kDims, bool kGrad, class DF>
+HWY_INLINE void BlendGradientCorners(DF df, VF<DF>* dots, VF<DF> (*corner_grad)[1 << kDims],
+                                     const VF<DF>* fade, const VF<DF>* t, VF<DF>& value,
+                                     VF<DF>* grad) {
+  if constexpr (!kGrad) {
+    (void)df, (void)corner_grad, (void)t, (void)grad;
+    value = Multilinear<kDims>(dots, fade);
+  } else {
+    VF<DF> dfade[kDims];
+    value = MultilinearWithDerivatives<kDims>(dots, fade, dfade);
+    TEXGEN_NOISE_UNROLL
+    for (int a = 0; a < kDims; ++a) {
+      grad[a] = hn::Add(Multilinear<kDims>(corner_grad[a], fade),
+                        hn::Mul(FadeDerivative(df, t[a]), dfade[a]));
+    }
+  }
+}
+
+/// Scale bringing 2D and 4D gradient noise to about [-1, 1] (3D needs none).
 template <int kDims>
-inline constexpr float kGradientNoiseScale = kDims == 2 ? 0.65f : (kDims == 3 ? 1.0f : 0.9f);
+inline constexpr float kGradientNoiseScale = kDims == 2 ? 0.65f : 0.9f;
 
 /// `keys[c]` = the XOR of the axis keys of corner c (bit a of c: the upper face on axis a).
 template <int kDims, class DF>
@@ -155,6 +190,70 @@ HWY_INLINE void LatticeCorners(DF df, const FractalPlan& plan, const OctaveLanes
   CornerKeys<kDims>(cell, keys);
 }
 
+/// 3D gradient noise at fractions t of the cell whose corner keys are `keys`: the y-z parts of
+/// the dots and the gradients, blended by BlendCorners3.
+template <bool kGrad, class DF>
+HWY_INLINE void EvalCell3(DF df, const VF<DF>* t, const VU<DF>* keys, VF<DF>& value, VF<DF>* grad) {
+  constexpr int kCorners = 8;
+  VF<DF> offset[2][3];
+  VF<DF> fade[3];
+  TEXGEN_NOISE_UNROLL
+  for (int a = 0; a < 3; ++a) {
+    offset[0][a] = t[a];
+    offset[1][a] = hn::Sub(t[a], hn::Set(df, 1.0f));
+    fade[a] = Fade(df, t[a], offset[1][a]);
+  }
+  VF<DF> e[kCorners];
+  VF<DF> g[3][kCorners];
+  TEXGEN_NOISE_UNROLL
+  for (int c = 0; c < kCorners; ++c) {
+    VF<DF> corner[3];
+    Gradient3Of(df, MixCorner(df, keys[c]), corner);
+    e[c] = hn::Add(hn::Mul(corner[1], offset[(c >> 1) & 1][1]),
+                   hn::Mul(corner[2], offset[(c >> 2) & 1][2]));
+    TEXGEN_NOISE_UNROLL
+    for (int a = 0; a < 3; ++a) g[a][c] = corner[a];
+  }
+  BlendCorners3<kGrad>(df, e, g, t, fade, value, grad);
+}
+
+/// 2D or 4D gradient noise at fractions t of the cell whose corner keys are `keys`, scaled to
+/// about [-1, 1].
+template <int kDims, bool kGrad, class DF>
+HWY_INLINE void EvalMultilinear(DF df, const VF<DF>* t, const VU<DF>* keys, VF<DF>& value,
+                                VF<DF>* grad) {
+  constexpr int kCorners = 1 << kDims;
+  VF<DF> offset[2][kDims];
+  VF<DF> fade[kDims];
+  TEXGEN_NOISE_UNROLL
+  for (int a = 0; a < kDims; ++a) {
+    offset[0][a] = t[a];
+    offset[1][a] = hn::Sub(t[a], hn::Set(df, 1.0f));
+    fade[a] = Fade(df, t[a], offset[1][a]);
+  }
+  VF<DF> dots[kCorners];
+  VF<DF> corner_grad[kDims][kCorners];
+  TEXGEN_NOISE_UNROLL
+  for (int c = 0; c < kCorners; ++c) {
+    VF<DF> p[kDims];
+    TEXGEN_NOISE_UNROLL
+    for (int a = 0; a < kDims; ++a) p[a] = offset[(c >> a) & 1][a];
+    VF<DF> g[kDims];
+    dots[c] = GradientDot<kDims, kGrad>(df, MixCorner(df, keys[c]), p, g);
+    if constexpr (kGrad) {
+      TEXGEN_NOISE_UNROLL
+      for (int a = 0; a < kDims; ++a) corner_grad[a][c] = g[a];
+    }
+  }
+  BlendGradientCorners<kDims, kGrad>(df, dots, corner_grad, fade, t, value, grad);
+  const auto scale = hn::Set(df, kGradientNoiseScale<kDims>);
+  value = hn::Mul(value, scale);
+  if constexpr (kGrad) {
+    TEXGEN_NOISE_UNROLL
+    for (int a = 0; a < kDims; ++a) grad[a] = hn::Mul(grad[a], scale);
+  }
+}
+
 /// Improved gradient noise, kDims = 2, 3 or 4. Value about [-1, 1]; `grad` (kGrad) is the
 /// derivative with respect to the lattice coordinate q.
 template <int kDims>
@@ -165,9 +264,10 @@ struct GradientBasis {
   using Corners = CellCorners;
 
   /// FindCellCorners: lane 0's cell at lattice coordinates q0 (kept if `out` holds already).
+  template <bool kGrad>
   static HWY_INLINE void FindCorners(const double* q0, std::uint32_t key, int uniform_axes,
                                      Corners& out) {
-    FindCellCorners(q0, key, uniform_axes, out);
+    FindCellCorners<kGrad>(q0, key, uniform_axes, out);
   }
   /// Marks `corners` as holding nothing yet.
   static void ForgetCorners(Corners& corners) { corners.uniform_axes = -1; }
@@ -192,36 +292,10 @@ struct GradientBasis {
     VF<DF> t[kDims];
     VU<DF> keys[kCorners];
     LatticeCorners<kDims, kPeriodic>(df, plan, octave, q, t, keys);
-    VF<DF> offset[2][kDims];
-    VF<DF> fade[kDims];
-    TEXGEN_NOISE_UNROLL
-    for (int a = 0; a < kDims; ++a) {
-      offset[0][a] = t[a];
-      offset[1][a] = hn::Sub(t[a], hn::Set(df, 1.0f));
-      fade[a] = Fade(df, t[a], offset[1][a]);
-    }
-    VF<DF> dots[kCorners];
-    VF<DF> corner_grad[kDims][kCorners];
-    TEXGEN_NOISE_UNROLL
-    for (int c = 0; c < kCorners; ++c) {
-      VF<DF> p[kDims];
-      TEXGEN_NOISE_UNROLL
-      for (int a = 0; a < kDims; ++a) p[a] = offset[(c >> a) & 1][a];
-      VF<DF> g[kDims];
-      dots[c] = GradientDot<kDims, kGrad>(df, MixCorner(df, keys[c]), p, g);
-      if constexpr (kGrad) {
-        TEXGEN_NOISE_UNROLL
-        for (int a = 0; a < kDims; ++a) corner_grad[a][c] = g[a];
-      }
-    }
-    BlendGradientCorners<kDims, kGrad>(df, dots, corner_grad, fade, t, value, grad);
-    if constexpr (kDims != 3) {
-      const auto scale = hn::Set(df, kGradientNoiseScale<kDims>);
-      value = hn::Mul(value, scale);
-      if constexpr (kGrad) {
-        TEXGEN_NOISE_UNROLL
-        for (int a = 0; a < kDims; ++a) grad[a] = hn::Mul(grad[a], scale);
-      }
+    if constexpr (kDims == 3) {
+      EvalCell3<kGrad>(df, t, keys, value, grad);
+    } else {
+      EvalMultilinear<kDims, kGrad>(df, t, keys, value, grad);
     }
   }
 };

@@ -2,9 +2,10 @@
 // common case when a batch walks a texture: at 1024 px and 64 cells per unit a cell is 16
 // pixels wide). The corner hashes and gradients are then the same for every lane, so they are
 // computed once in scalar code and the vector work is the per-lane fraction, fade, dot and
-// blend; axes that hold one number in every lane (y and z along a row of a texture on a plane)
-// are scalars throughout. Every lane gets the same bits as GradientBasis<3>::Eval gives it.
-// Per-target header.
+// blend. Axes that hold one number in every lane (y and z along a row of a texture on a plane)
+// are scalars throughout; when both y and z do, the whole y-z blend of each x side is (see
+// noise_gradient_sides-inl.h), and a lane costs its x fraction, fade and one lerp. Every lane
+// gets the same bits as GradientBasis<3>::Eval gives it. Per-target header.
 
 #if defined(TEXGEN_NOISE_GRADIENT_CELL_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef TEXGEN_NOISE_GRADIENT_CELL_INL_H_
@@ -17,7 +18,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "noise_interp-inl.h"
+#include "noise_gradient_sides-inl.h"
 #include "noise_lattice-inl.h"
 #include "noise_plan.h"
 #include "noise_simd-inl.h"
@@ -32,27 +33,6 @@ alignas(64) inline constexpr float kGradient3Y[16] = {1, 1,  -1, -1, 0, 0,  0, 0
                                                       1, -1, 1,  -1, 1, -1, 1, -1};
 alignas(64) inline constexpr float kGradient3Z[16] = {0, 0, 0,  0,  1, 1, -1, -1,
                                                       1, 1, -1, -1, 0, 1, 0,  -1};
-
-/// Gradient noise from its corner dots (value) and corner gradients (grad, when kGrad) with the
-/// fades of fractions t: the blend every gradient kernel shares. Overwrites dots and
-/// corner_grad.
-template <int kDims, bool kGrad, class DF>
-HWY_INLINE void BlendGradientCorners(DF df, VF<DF>* dots, VF<DF> (*corner_grad)[1 << kDims],
-                                     const VF<DF>* fade, const VF<DF>* t, VF<DF>& value,
-                                     VF<DF>* grad) {
-  if constexpr (!kGrad) {
-    (void)df, (void)corner_grad, (void)t, (void)grad;
-    value = Multilinear<kDims>(dots, fade);
-  } else {
-    VF<DF> dfade[kDims];
-    value = MultilinearWithDerivatives<kDims>(dots, fade, dfade);
-    TEXGEN_NOISE_UNROLL
-    for (int a = 0; a < kDims; ++a) {
-      grad[a] = hn::Add(Multilinear<kDims>(corner_grad[a], fade),
-                        hn::Mul(FadeDerivative(df, t[a]), dfade[a]));
-    }
-  }
-}
 
 /// Byte stride between the product vectors of GradientInOneCell (at least one vector).
 inline constexpr std::size_t kProductStride = HWY_MAX_BYTES;
@@ -120,6 +100,13 @@ struct CellCorners {
   float fade[3];            ///< its fade
   float products[3][2][3];  ///< [axis][offset t, t - 1][times +1, -1, 0]
   bool in_cell;             ///< the lane-uniform fractions are below 1 (not rounded up)
+  // When y and z are both lane-uniform (FindUniformCell), only these and the y and z fields
+  // above hold (not gradient[]):
+  std::uint32_t yz_key[4];      ///< XOR of the y and z keys of corner j (y bit + 2 z bit) of a side
+  float yz_dot[4][16];          ///< y-z part of corner j's dot, per gradient number
+  float fade_derivative[3];     ///< FadeDerivative of the lane-uniform fractions
+  GradientSide<float> side[2];  ///< the y-z blends of the lower and upper x side
+  bool with_gradient;           ///< side[] has its derivatives
 };
 
 /// Whether `known` (found by FindCellCorners for the same octave) also holds for lattice
@@ -134,11 +121,91 @@ HWY_INLINE bool SameCellCorners(const CellCorners& known, const double* q0, int 
   return true;
 }
 
+/// Bits of LaneUniformAxes when y and z both are lane-uniform.
+inline constexpr int kUniformYZ = 6;
+
+/// The y-z blends of the x side whose x key is `x_key`, from the lane-uniform y and z data of
+/// `cell`: the operations BlendCorners3 does in every lane, so the same bits.
+template <bool kGrad>
+HWY_INLINE GradientSide<float> UniformSide(const CellCorners& cell, std::uint32_t x_key) {
+  float e[4], gx[4], gy[4], gz[4];
+  for (int j = 0; j < 4; ++j) {
+    // CornerKeys' XOR and MixCorner's multiply; the gradient number is the top 4 bits.
+    const auto h = static_cast<int>(((x_key ^ cell.yz_key[j]) * kHashMultiplier) >> 28);
+    e[j] = cell.yz_dot[j][h];
+    gx[j] = kGradient3X[h];
+    gy[j] = kGradient3Y[h];
+    gz[j] = kGradient3Z[h];
+  }
+  return BlendSide<kGrad>(e, gx, gy, gz, cell.fade[1], cell.fade[2], cell.fade_derivative[1],
+                          cell.fade_derivative[2]);
+}
+
+/// The fraction, fade and offsets of lattice coordinate q on a lane-uniform axis a of `out`.
+HWY_INLINE void FindUniformAxis(double q, int a, CellCorners& out) {
+  out.q0[a] = q;
+  out.cell[a] = std::floor(q);
+  // q - floor(q) is exact in double, as in SplitAxis; only the conversion rounds.
+  const float t = static_cast<float>(q - out.cell[a]);
+  out.in_cell = out.in_cell && t < 1.0f;  // false for NaN too
+  const float offset[2] = {t, t - 1.0f};
+  out.fraction[a] = t;
+  out.fade[a] = FadeOf(offset[0], offset[1]);
+  out.fade_derivative[a] = FadeDerivativeOf(t);
+  for (int o = 0; o < 2; ++o) {
+    out.products[a][o][0] = offset[o];
+    out.products[a][o][1] = -offset[o];
+    out.products[a][o][2] = 0.0f * offset[o];
+  }
+}
+
+/// FindCellCorners when y and z are lane-uniform. Along a row of a texture only the x cell
+/// changes, and a step of one cell keeps one side: the upper side of cell X is the lower side of
+/// cell X + 1 (the same corners, so the same bits).
+template <bool kGrad>
+HWY_INLINE void FindUniformCell(const double* q0, std::uint32_t octave_key, CellCorners& out) {
+  const double x_cell = std::floor(q0[0]);
+  const bool same_yz = out.uniform_axes == kUniformYZ && q0[1] == out.q0[1] && q0[2] == out.q0[2] &&
+                       (!kGrad || out.with_gradient);
+  if (same_yz && x_cell == out.cell[0]) return;
+  if (!same_yz) {
+    out.uniform_axes = kUniformYZ;
+    out.in_cell = true;
+    out.with_gradient = kGrad;
+    FindUniformAxis(q0[1], 1, out);
+    FindUniformAxis(q0[2], 2, out);
+    const CellAxisKeys y = ScalarAxisKeys(out.cell[1], 1, 0u);
+    const CellAxisKeys z = ScalarAxisKeys(out.cell[2], 2, 0u);
+    for (int j = 0; j < 4; ++j) {
+      out.yz_key[j] = ((j & 1) ? y.k1 : y.k0) ^ ((j & 2) ? z.k1 : z.k0);
+      const float oy = out.products[1][j & 1][0];
+      const float oz = out.products[2][j >> 1][0];
+      for (int h = 0; h < 16; ++h) out.yz_dot[j][h] = kGradient3Y[h] * oy + kGradient3Z[h] * oz;
+    }
+  }
+  const CellAxisKeys x = ScalarAxisKeys(x_cell, 0, octave_key);
+  if (same_yz && x_cell == out.cell[0] + 1.0) {
+    out.side[0] = out.side[1];
+    out.side[1] = UniformSide<kGrad>(out, x.k1);
+  } else if (same_yz && x_cell == out.cell[0] - 1.0) {
+    out.side[1] = out.side[0];
+    out.side[0] = UniformSide<kGrad>(out, x.k0);
+  } else {
+    out.side[0] = UniformSide<kGrad>(out, x.k0);
+    out.side[1] = UniformSide<kGrad>(out, x.k1);
+  }
+  out.q0[0] = q0[0];
+  out.cell[0] = x_cell;
+}
+
 /// CellCorners of lattice coordinates q0 (lane 0's position times the octave's frequency), with
-/// the octave's seed key; `uniform_axes` as LaneUniformAxes. Keeps `out` when it already holds.
+/// the octave's seed key; `uniform_axes` as LaneUniformAxes. Keeps `out` when it already holds
+/// (and has the side derivatives, when kGrad asks for them).
+template <bool kGrad>
 HWY_INLINE void FindCellCorners(const double* q0, std::uint32_t octave_key, int uniform_axes,
                                 CellCorners& out) {
   constexpr int kDims = 3;
+  if (uniform_axes == kUniformYZ) return FindUniformCell<kGrad>(q0, octave_key, out);
   if (SameCellCorners(out, q0, uniform_axes)) return;
   CellAxisKeys axis_keys[kDims];
   out.uniform_axes = uniform_axes;
@@ -148,18 +215,7 @@ HWY_INLINE void FindCellCorners(const double* q0, std::uint32_t octave_key, int 
     out.cell[a] = std::floor(q0[a]);
     axis_keys[a] =
         ScalarAxisKeys(out.cell[a], static_cast<std::size_t>(a), a == 0 ? octave_key : 0u);
-    if (!(uniform_axes & (1 << a))) continue;
-    // q - floor(q) is exact in double, as in SplitAxis; only the conversion rounds.
-    const float t = static_cast<float>(q0[a] - out.cell[a]);
-    out.in_cell = out.in_cell && t < 1.0f;  // false for NaN too
-    const float offset[2] = {t, t - 1.0f};
-    out.fraction[a] = t;
-    out.fade[a] = FadeOf(offset[0], offset[1]);
-    for (int o = 0; o < 2; ++o) {
-      out.products[a][o][0] = offset[o];
-      out.products[a][o][1] = -offset[o];
-      out.products[a][o][2] = 0.0f * offset[o];
-    }
+    if (uniform_axes & (1 << a)) FindUniformAxis(q0[a], a, out);
   }
   // CornerKeys' XOR and MixCorner's multiply; the gradient number is the top 4 bits.
   for (int c = 0; c < 8; ++c) {
@@ -200,15 +256,24 @@ HWY_INLINE bool GradientInCellOf(DF df, const CellCorners& corners, const Positi
   // above). A fraction rounded up to 1.0f also sends the block to the general kernel.
   if (!hn::AllTrue(du, hn::Lt(largest, hn::Set(du, 0x3F800000u)))) return false;
 
-  // products[a][o][k]: offset o (0: t, 1: t - 1) of axis a times +1, -1 or 0 (k = 0, 1, 2),
-  // exactly as GradientDot3 multiplies them; a corner's dot is then two additions in the same
-  // order.
+  if constexpr (kUniformY && kUniformZ) {
+    const auto t_minus_one = hn::Sub(t[0], hn::Set(df, 1.0f));
+    CombineSides<kGrad>(df, BroadcastSide<kGrad>(df, corners.side[0]),
+                        BroadcastSide<kGrad>(df, corners.side[1]), t[0], t_minus_one,
+                        Fade(df, t[0], t_minus_one), value, grad);
+    return true;
+  }
+
+  // products[a][o][k]: offset o (0: t, 1: t - 1) of axis a (y or z) times +1, -1 or 0 (k = 0,
+  // 1, 2), exactly as the general kernel multiplies them; the y-z part of a corner's dot is
+  // then one addition.
   constexpr std::size_t kSlot = kProductStride / sizeof(float);
   alignas(64) float products[kDims][2][3][kSlot];
   VF<DF> fade[kDims];
+  fade[0] = Fade(df, t[0], hn::Sub(t[0], hn::Set(df, 1.0f)));
   const auto zero = hn::Zero(df);
   TEXGEN_NOISE_UNROLL
-  for (int a = 0; a < kDims; ++a) {
+  for (int a = 1; a < kDims; ++a) {
     if (kUniform[a]) {
       fade[a] = hn::Set(df, corners.fade[a]);
       continue;
@@ -228,19 +293,18 @@ HWY_INLINE bool GradientInCellOf(DF df, const CellCorners& corners, const Positi
     return LoadProduct(df, reinterpret_cast<const unsigned char*>(products[a][o][0]),
                        code.offset[a]);
   };
-  VF<DF> dots[kCorners];
-  VF<DF> corner_grad[kDims][kCorners];
+  VF<DF> e[kCorners];
+  VF<DF> g[kDims][kCorners];
   TEXGEN_NOISE_UNROLL
   for (int c = 0; c < kCorners; ++c) {
-    const GradientProducts& code = kGradient3Products[corners.gradient[c]];
-    dots[c] = hn::Add(hn::Add(product(0, c, code), product(1, c, code)), product(2, c, code));
-    if constexpr (kGrad) {
-      corner_grad[0][c] = hn::Set(df, kGradient3X[corners.gradient[c]]);
-      corner_grad[1][c] = hn::Set(df, kGradient3Y[corners.gradient[c]]);
-      corner_grad[2][c] = hn::Set(df, kGradient3Z[corners.gradient[c]]);
-    }
+    const int h = corners.gradient[c];
+    const GradientProducts& code = kGradient3Products[h];
+    e[c] = hn::Add(product(1, c, code), product(2, c, code));
+    g[0][c] = hn::Set(df, kGradient3X[h]);
+    g[1][c] = hn::Set(df, kGradient3Y[h]);
+    g[2][c] = hn::Set(df, kGradient3Z[h]);
   }
-  BlendGradientCorners<kDims, kGrad>(df, dots, corner_grad, fade, t, value, grad);
+  BlendCorners3<kGrad>(df, e, g, t, fade, value, grad);
   return true;
 }
 

@@ -220,7 +220,7 @@ TEST(NoiseDeterminism, GoldenHashOfAnFbmGrid) {
       values.push_back(evaluate(spec, glm::dvec4(i * 0.173 - 2.0, j * 0.219 + 5.0, 0.37, 0)).value);
     }
   }
-  EXPECT_EQ(testing::fnv1a(values), 0xf25697ad87220da9ull) << std::hex << testing::fnv1a(values);
+  EXPECT_EQ(testing::fnv1a(values), 0x9b936d5860417ef6ull) << std::hex << testing::fnv1a(values);
 }
 
 TEST(NoiseDeterminism, ConcurrentCallsGiveTheSameBits) {

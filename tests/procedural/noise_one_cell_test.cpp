@@ -62,15 +62,17 @@ std::vector<NoiseSpec> one_cell_specs() {
   return specs;
 }
 
-/// Batch bits (value and gradient) equal the single-point API's at every point.
+/// Batch bits (value and gradient, and value alone) equal the single-point API's at every point.
 void expect_batch_equals_single_points(const NoiseSpec& spec, const testing::Points& points,
                                        const char* what) {
   const auto batch = testing::run_batch(spec, points.batch(), true);
+  const auto values = testing::run_batch(spec, points.batch(), false);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const glm::dvec4 p(points.axis[0][i], points.axis[1][i], points.axis[2][i], points.axis[3][i]);
     const NoiseSample single =
         evaluate(spec, p, points.footprint.empty() ? 0.0f : points.footprint[i]);
     ASSERT_EQ(bits(single.value), bits(batch.value[i])) << what << " point " << i;
+    ASSERT_EQ(bits(single.value), bits(values.value[i])) << what << " value alone, point " << i;
     for (int a = 0; a < 3; ++a) {
       ASSERT_EQ(bits(single.gradient[a]), bits(batch.gradient[a][i]))
           << what << " point " << i << " axis " << a;
@@ -122,6 +124,31 @@ TEST(NoiseOneCell, BlocksStraddlingCellsAndShiftedBatchesGiveTheSameBits) {
       }
     }
     expect_batch_equals_single_points(spec, points, "straddling");
+  }
+}
+
+TEST(NoiseOneCell, RowsWalkedBackwardsSkippingCellsOrSwitchingPlanes) {
+  // The lane-uniform kernel keeps one x side when a block moves one cell left or right: walk
+  // rows right to left, in strides that skip cells, and alternate planes between blocks.
+  const auto row = texture_rows(512, 2, -1.3, 0.6, 2.0, 0.8);
+  testing::Points backwards, strided, planes;
+  for (std::size_t i = row.size(); i-- > 0;) {
+    for (int a = 0; a < 4; ++a) backwards.axis[a].push_back(row.axis[a][i]);
+  }
+  for (std::size_t stride : {3u, 7u, 40u}) {
+    for (std::size_t i = 0; i < row.size(); i += stride) {
+      for (int a = 0; a < 4; ++a) strided.axis[a].push_back(row.axis[a][i]);
+    }
+  }
+  for (std::size_t i = 0; i < row.size(); ++i) {
+    for (int a = 0; a < 4; ++a) planes.axis[a].push_back(row.axis[a][i]);
+    planes.axis[2].back() = (i / 16) % 2 == 0 ? 0.8 : -2.4;
+  }
+  EXPECT_GT(one_cell_block_fraction(backwards, 4.0), 0.5);
+  for (const NoiseSpec& spec : one_cell_specs()) {
+    expect_batch_equals_single_points(spec, backwards, "backwards");
+    expect_batch_equals_single_points(spec, strided, "strided");
+    expect_batch_equals_single_points(spec, planes, "planes");
   }
 }
 
