@@ -82,6 +82,16 @@ struct OneCellMemory {
   }
 };
 
+/// Basis::Eval of one octave, not inlined: with the one-cell kernel inlined in the octave loop,
+/// the general kernel's registers would otherwise crowd out the loop's (the sum and amplitude
+/// went to the stack and back every octave).
+template <class Basis, bool kGrad, bool kPeriodic, class DF>
+HWY_NOINLINE void EvalOutOfLine(DF df, const FractalPlan& plan, const OctavePlan& octave,
+                                const Positions<DF>& q, VF<DF>& value, VF<DF>* grad) {
+  Basis::template Eval<kGrad, kPeriodic>(df, plan, BroadcastOctave<kPeriodic>(df, plan, octave), q,
+                                         value, grad);
+}
+
 /// One memory for the main sum and one per warp axis.
 template <class Basis>
 struct NoiseMemory {
@@ -138,10 +148,17 @@ HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& 
       amplitude = hn::Mul(amplitude, weight);
       active = hn::Gt(weight, hn::Zero(df));
     }
+    // Lattice coordinates, of the axes the kernel reads: EvalInCell does not read lane-uniform
+    // axes, so they are scaled only if the general kernel runs.
     Positions<DF> q;
     const auto frequency = hn::Set(dd, octave.frequency);
+    int unscaled = 0;
     TEXGEN_NOISE_UNROLL
     for (int a = 0; a < kDims; ++a) {
+      if (OneCell::kEnabled && one_cell && (uniform_axes & (1 << a)) && memory.skip[k] == 0) {
+        unscaled |= 1 << a;
+        continue;
+      }
       q.lo[a] = hn::Mul(p.lo[a], frequency);
       q.hi[a] = hn::Mul(p.hi[a], frequency);
     }
@@ -157,8 +174,18 @@ HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& 
       }
     }
     if (!evaluated) {
-      Basis::template Eval<kGrad, !kPlain>(df, plan, BroadcastOctave<!kPlain>(df, plan, octave), q,
-                                           n, dn);
+      TEXGEN_NOISE_UNROLL
+      for (int a = 0; a < kDims; ++a) {
+        if (!(unscaled & (1 << a))) continue;
+        q.lo[a] = hn::Mul(p.lo[a], frequency);
+        q.hi[a] = hn::Mul(p.hi[a], frequency);
+      }
+      if constexpr (OneCell::kEnabled) {
+        EvalOutOfLine<Basis, kGrad, !kPlain>(df, plan, octave, q, n, dn);
+      } else {
+        Basis::template Eval<kGrad, !kPlain>(df, plan, BroadcastOctave<!kPlain>(df, plan, octave),
+                                             q, n, dn);
+      }
     }
 
     VF<DF> dscale;

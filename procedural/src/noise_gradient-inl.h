@@ -274,7 +274,7 @@ struct GradientBasis {
 
   /// Eval's result for a batch block (one octave, no periodic axis) whose lanes all lie in the
   /// cell of `corners` (FindCellCorners of lane 0); false, computing nothing, when they do not.
-  /// `uniform_axes` from LaneUniformAxes of the block's positions.
+  /// `uniform_axes` from LaneUniformAxes of the block's positions; q is not read on those axes.
   template <bool kGrad, class DF>
   static HWY_INLINE bool EvalInCell(DF df, const CellCorners& corners, int uniform_axes,
                                     const Positions<DF>& q, VF<DF>& value, VF<DF>* grad) {
