@@ -89,6 +89,14 @@ inline float FadeOf(float t, float t_minus_one) {
   return t * t * t * inner;
 }
 
+/// What the lane-uniform kernel (GradientInUniformCell) reads of a cell: small, so that a block
+/// can keep it while the next block's cells are found.
+struct UniformCell {
+  double cell_x;                ///< floor of lane 0's x lattice coordinate
+  bool in_cell;                 ///< the y and z fractions are below 1 (not rounded up)
+  GradientSide<float> side[2];  ///< the y-z blends of the lower and upper x side
+};
+
 /// What one octave's lattice cell gives every lane of a block, from lane 0 alone: computed in
 /// scalar code for all octaves before any vector work, so the vector pass does not wait on it.
 struct CellCorners {
@@ -102,11 +110,11 @@ struct CellCorners {
   bool in_cell;             ///< the lane-uniform fractions are below 1 (not rounded up)
   // When y and z are both lane-uniform (FindUniformCell), only these and the y and z fields
   // above hold (not gradient[]):
-  std::uint32_t yz_key[4];      ///< XOR of the y and z keys of corner j (y bit + 2 z bit) of a side
-  float yz_dot[4][16];          ///< y-z part of corner j's dot, per gradient number
-  float fade_derivative[3];     ///< FadeDerivative of the lane-uniform fractions
-  GradientSide<float> side[2];  ///< the y-z blends of the lower and upper x side
-  bool with_gradient;           ///< side[] has its derivatives
+  std::uint32_t yz_key[4];   ///< XOR of the y and z keys of corner j (y bit + 2 z bit) of a side
+  float yz_dot[4][16];       ///< y-z part of corner j's dot, per gradient number
+  float fade_derivative[3];  ///< FadeDerivative of the lane-uniform fractions
+  bool with_gradient;        ///< uniform.side[] has its derivatives
+  UniformCell uniform;       ///< what GradientInUniformCell reads
 };
 
 /// Whether `known` (found by FindCellCorners for the same octave) also holds for lattice
@@ -167,7 +175,8 @@ HWY_INLINE void FindUniformCell(const double* q0, std::uint32_t octave_key, Cell
   const double x_cell = std::floor(q0[0]);
   const bool same_yz = out.uniform_axes == kUniformYZ && q0[1] == out.q0[1] && q0[2] == out.q0[2] &&
                        (!kGrad || out.with_gradient);
-  if (same_yz && x_cell == out.cell[0]) return;
+  UniformCell& cell = out.uniform;
+  if (same_yz && x_cell == cell.cell_x) return;
   if (!same_yz) {
     out.uniform_axes = kUniformYZ;
     out.in_cell = true;
@@ -184,18 +193,18 @@ HWY_INLINE void FindUniformCell(const double* q0, std::uint32_t octave_key, Cell
     }
   }
   const CellAxisKeys x = ScalarAxisKeys(x_cell, 0, octave_key);
-  if (same_yz && x_cell == out.cell[0] + 1.0) {
-    out.side[0] = out.side[1];
-    out.side[1] = UniformSide<kGrad>(out, x.k1);
-  } else if (same_yz && x_cell == out.cell[0] - 1.0) {
-    out.side[1] = out.side[0];
-    out.side[0] = UniformSide<kGrad>(out, x.k0);
+  if (same_yz && x_cell == cell.cell_x + 1.0) {
+    cell.side[0] = cell.side[1];
+    cell.side[1] = UniformSide<kGrad>(out, x.k1);
+  } else if (same_yz && x_cell == cell.cell_x - 1.0) {
+    cell.side[1] = cell.side[0];
+    cell.side[0] = UniformSide<kGrad>(out, x.k0);
   } else {
-    out.side[0] = UniformSide<kGrad>(out, x.k0);
-    out.side[1] = UniformSide<kGrad>(out, x.k1);
+    cell.side[0] = UniformSide<kGrad>(out, x.k0);
+    cell.side[1] = UniformSide<kGrad>(out, x.k1);
   }
-  out.q0[0] = q0[0];
-  out.cell[0] = x_cell;
+  cell.cell_x = x_cell;
+  cell.in_cell = out.in_cell;
 }
 
 /// CellCorners of lattice coordinates q0 (lane 0's position times the octave's frequency), with
@@ -256,14 +265,6 @@ HWY_INLINE bool GradientInCellOf(DF df, const CellCorners& corners, const Positi
   // above). A fraction rounded up to 1.0f also sends the block to the general kernel.
   if (!hn::AllTrue(du, hn::Lt(largest, hn::Set(du, 0x3F800000u)))) return false;
 
-  if constexpr (kUniformY && kUniformZ) {
-    const auto t_minus_one = hn::Sub(t[0], hn::Set(df, 1.0f));
-    CombineSides<kGrad>(df, BroadcastSide<kGrad>(df, corners.side[0]),
-                        BroadcastSide<kGrad>(df, corners.side[1]), t[0], t_minus_one,
-                        Fade(df, t[0], t_minus_one), value, grad);
-    return true;
-  }
-
   // products[a][o][k]: offset o (0: t, 1: t - 1) of axis a (y or z) times +1, -1 or 0 (k = 0,
   // 1, 2), exactly as the general kernel multiplies them; the y-z part of a corner's dot is
   // then one addition.
@@ -308,6 +309,26 @@ HWY_INLINE bool GradientInCellOf(DF df, const CellCorners& corners, const Positi
   return true;
 }
 
+/// GradientInCellOf for a block whose y and z are lane-uniform, from what `cell` holds of its
+/// cell (FindUniformCell of lane 0); false, computing nothing, when some lane's x is outside.
+template <bool kGrad, class DF>
+HWY_INLINE bool GradientInUniformCell(DF df, const UniformCell& cell, const Positions<DF>& q,
+                                      VF<DF>& value, VF<DF>* grad) {
+  const DD<DF> dd;
+  const DU<DF> du;
+  if (!cell.in_cell) return false;
+  // Where floor(q) is the cell, q - cell is SplitAxis' fraction bit for bit; every fraction in
+  // [0, 1) as unsigned bits below those of 1.0f (negatives, -0 and NaN are above).
+  const auto f = hn::Set(dd, cell.cell_x);
+  const auto t = DemoteHalves(df, hn::Sub(q.lo[0], f), hn::Sub(q.hi[0], f));
+  if (!hn::AllTrue(du, hn::Lt(hn::BitCast(du, t), hn::Set(du, 0x3F800000u)))) return false;
+  const auto t_minus_one = hn::Sub(t, hn::Set(df, 1.0f));
+  CombineSides<kGrad>(df, BroadcastSide<kGrad>(df, cell.side[0]),
+                      BroadcastSide<kGrad>(df, cell.side[1]), t, t_minus_one,
+                      Fade(df, t, t_minus_one), value, grad);
+  return true;
+}
+
 /// GradientInCellOf for the lane-uniform axes `uniform_axes` (LaneUniformAxes' bits).
 template <bool kGrad, class DF>
 HWY_INLINE bool GradientInCell(DF df, const CellCorners& corners, int uniform_axes,
@@ -320,7 +341,7 @@ HWY_INLINE bool GradientInCell(DF df, const CellCorners& corners, int uniform_ax
     case 4:
       return GradientInCellOf<kGrad, false, true>(df, corners, q, value, grad);
     default:
-      return GradientInCellOf<kGrad, true, true>(df, corners, q, value, grad);
+      return GradientInUniformCell<kGrad>(df, corners.uniform, q, value, grad);
   }
 }
 
