@@ -126,13 +126,13 @@ HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& 
     one_cell = kPlain || !plan.periodic;
     if (one_cell) {
       uniform_axes = LaneUniformAxes(df, p);
-      double p0[kDims], q0[kDims];
+      double p0[kDims];
       for (int a = 0; a < kDims; ++a) p0[a] = hn::GetLane(p.lo[a]);
       for (int k = 0; k < plan.octave_count; ++k) {
         if (memory.skip[k] > 0) continue;
         const OctavePlan& octave = plan.octaves[static_cast<std::size_t>(k)];
-        for (int a = 0; a < kDims; ++a) q0[a] = p0[a] * octave.frequency;
-        Basis::template FindCorners<kGrad>(q0, octave.key, uniform_axes, corners[k]);
+        Basis::template FindCorners<kGrad>(p0, octave.frequency, octave.key, uniform_axes,
+                                           corners[k]);
       }
     }
   }
@@ -213,9 +213,9 @@ HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& 
 /// The whole noise: optional domain warp p' = p + a W(p), then the fractal sum at p'.
 /// Gradient by the chain rule: grad = (I + a J_W)^T grad f(p').
 template <class Basis, bool kGrad, bool kPlain, class DF>
-HWY_INLINE void EvaluateNoise(DF df, const NoisePlan& plan, Positions<DF> p, VF<DF> footprint,
-                              bool band_limited, NoiseMemory<Basis>& memory, VF<DF>& value,
-                              VF<DF>* grad) {
+HWY_INLINE void EvaluateNoise(DF df, const NoisePlan& plan, const Positions<DF>& p,
+                              VF<DF> footprint, bool band_limited, NoiseMemory<Basis>& memory,
+                              VF<DF>& value, VF<DF>* grad) {
   constexpr int kDims = Basis::kDimensions;
   if (!plan.warped) {
     FractalSum<Basis, kGrad, kPlain>(df, plan.main, p, footprint, band_limited, memory.main, value,

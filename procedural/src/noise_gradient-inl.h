@@ -263,11 +263,11 @@ struct GradientBasis {
   static constexpr bool kHasOneCellKernel = kDims == 3;
   using Corners = CellCorners;
 
-  /// FindCellCorners: lane 0's cell at lattice coordinates q0 (kept if `out` holds already).
+  /// FindCellCorners: the cell of lane 0 at position p0 (kept if `out` holds already).
   template <bool kGrad>
-  static HWY_INLINE void FindCorners(const double* q0, std::uint32_t key, int uniform_axes,
-                                     Corners& out) {
-    FindCellCorners<kGrad>(q0, key, uniform_axes, out);
+  static HWY_INLINE void FindCorners(const double* p0, double frequency, std::uint32_t key,
+                                     int uniform_axes, Corners& out) {
+    FindCellCorners<kGrad>(p0, frequency, key, uniform_axes, out);
   }
   /// Marks `corners` as holding nothing yet.
   static void ForgetCorners(Corners& corners) { corners.uniform_axes = -1; }

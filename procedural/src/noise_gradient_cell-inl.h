@@ -102,6 +102,7 @@ struct UniformCell {
 struct CellCorners {
   double cell[3];           ///< floor of lane 0's lattice coordinate, per axis
   double q0[3];             ///< lane 0's lattice coordinate (what the rest was found from)
+  double p0[3];             ///< lane 0's position (FindUniformCell: y and z)
   int uniform_axes;         ///< LaneUniformAxes bits it was found for; -1: nothing yet
   int gradient[8];          ///< Perlin's gradient number of each corner
   float fraction[3];        ///< lane 0's fraction (used on lane-uniform axes)
@@ -171,9 +172,11 @@ HWY_INLINE void FindUniformAxis(double q, int a, CellCorners& out) {
 /// changes, and a step of one cell keeps one side: the upper side of cell X is the lower side of
 /// cell X + 1 (the same corners, so the same bits).
 template <bool kGrad>
-HWY_INLINE void FindUniformCell(const double* q0, std::uint32_t octave_key, CellCorners& out) {
-  const double x_cell = std::floor(q0[0]);
-  const bool same_yz = out.uniform_axes == kUniformYZ && q0[1] == out.q0[1] && q0[2] == out.q0[2] &&
+HWY_INLINE void FindUniformCell(const double* p0, double frequency, std::uint32_t octave_key,
+                                CellCorners& out) {
+  const double x_cell = std::floor(p0[0] * frequency);
+  // The same position gives the same lattice coordinate: compared unscaled.
+  const bool same_yz = out.uniform_axes == kUniformYZ && p0[1] == out.p0[1] && p0[2] == out.p0[2] &&
                        (!kGrad || out.with_gradient);
   UniformCell& cell = out.uniform;
   if (same_yz && x_cell == cell.cell_x) return;
@@ -181,8 +184,10 @@ HWY_INLINE void FindUniformCell(const double* q0, std::uint32_t octave_key, Cell
     out.uniform_axes = kUniformYZ;
     out.in_cell = true;
     out.with_gradient = kGrad;
-    FindUniformAxis(q0[1], 1, out);
-    FindUniformAxis(q0[2], 2, out);
+    out.p0[1] = p0[1];
+    out.p0[2] = p0[2];
+    FindUniformAxis(p0[1] * frequency, 1, out);
+    FindUniformAxis(p0[2] * frequency, 2, out);
     const CellAxisKeys y = ScalarAxisKeys(out.cell[1], 1, 0u);
     const CellAxisKeys z = ScalarAxisKeys(out.cell[2], 2, 0u);
     for (int j = 0; j < 4; ++j) {
@@ -207,14 +212,15 @@ HWY_INLINE void FindUniformCell(const double* q0, std::uint32_t octave_key, Cell
   cell.in_cell = out.in_cell;
 }
 
-/// CellCorners of lattice coordinates q0 (lane 0's position times the octave's frequency), with
-/// the octave's seed key; `uniform_axes` as LaneUniformAxes. Keeps `out` when it already holds
-/// (and has the side derivatives, when kGrad asks for them).
+/// CellCorners of lane 0's position p0 at the octave's frequency (lattice coordinates p0
+/// frequency), with the octave's seed key; `uniform_axes` as LaneUniformAxes. Keeps `out` when
+/// it already holds (and has the side derivatives, when kGrad asks for them).
 template <bool kGrad>
-HWY_INLINE void FindCellCorners(const double* q0, std::uint32_t octave_key, int uniform_axes,
-                                CellCorners& out) {
+HWY_INLINE void FindCellCorners(const double* p0, double frequency, std::uint32_t octave_key,
+                                int uniform_axes, CellCorners& out) {
   constexpr int kDims = 3;
-  if (uniform_axes == kUniformYZ) return FindUniformCell<kGrad>(q0, octave_key, out);
+  if (uniform_axes == kUniformYZ) return FindUniformCell<kGrad>(p0, frequency, octave_key, out);
+  const double q0[kDims] = {p0[0] * frequency, p0[1] * frequency, p0[2] * frequency};
   if (SameCellCorners(out, q0, uniform_axes)) return;
   CellAxisKeys axis_keys[kDims];
   out.uniform_axes = uniform_axes;
