@@ -82,12 +82,21 @@ struct OneCellMemory {
   }
 };
 
-/// Basis::Eval of one octave, not inlined: with the one-cell kernel inlined in the octave loop,
-/// the general kernel's registers would otherwise crowd out the loop's (the sum and amplitude
-/// went to the stack and back every octave).
+/// Basis::Eval of one octave at the block's positions p, not inlined: with the one-cell kernel
+/// inlined in the octave loop, the general kernel's registers would otherwise crowd out the
+/// loop's (the sum and amplitude went to the stack and back every octave). It scales p itself,
+/// so no lattice coordinate of the loop has its address taken (and lives on the stack).
 template <class Basis, bool kGrad, bool kPeriodic, class DF>
 HWY_NOINLINE void EvalOutOfLine(DF df, const FractalPlan& plan, const OctavePlan& octave,
-                                const Positions<DF>& q, VF<DF>& value, VF<DF>* grad) {
+                                const Positions<DF>& p, VF<DF>& value, VF<DF>* grad) {
+  const DD<DF> dd;
+  const auto frequency = hn::Set(dd, octave.frequency);
+  Positions<DF> q;
+  TEXGEN_NOISE_UNROLL
+  for (int a = 0; a < Basis::kDimensions; ++a) {
+    q.lo[a] = hn::Mul(p.lo[a], frequency);
+    q.hi[a] = hn::Mul(p.hi[a], frequency);
+  }
   Basis::template Eval<kGrad, kPeriodic>(df, plan, BroadcastOctave<kPeriodic>(df, plan, octave), q,
                                          value, grad);
 }
@@ -148,17 +157,12 @@ HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& 
       amplitude = hn::Mul(amplitude, weight);
       active = hn::Gt(weight, hn::Zero(df));
     }
-    // Lattice coordinates, of the axes the kernel reads: EvalInCell does not read lane-uniform
-    // axes, so they are scaled only if the general kernel runs.
+    // Lattice coordinates, of the axes the one-cell kernel reads (not the lane-uniform ones).
     Positions<DF> q;
     const auto frequency = hn::Set(dd, octave.frequency);
-    int unscaled = 0;
     TEXGEN_NOISE_UNROLL
     for (int a = 0; a < kDims; ++a) {
-      if (OneCell::kEnabled && one_cell && (uniform_axes & (1 << a)) && memory.skip[k] == 0) {
-        unscaled |= 1 << a;
-        continue;
-      }
+      if (OneCell::kEnabled && (uniform_axes & (1 << a))) continue;
       q.lo[a] = hn::Mul(p.lo[a], frequency);
       q.hi[a] = hn::Mul(p.hi[a], frequency);
     }
@@ -174,14 +178,8 @@ HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& 
       }
     }
     if (!evaluated) {
-      TEXGEN_NOISE_UNROLL
-      for (int a = 0; a < kDims; ++a) {
-        if (!(unscaled & (1 << a))) continue;
-        q.lo[a] = hn::Mul(p.lo[a], frequency);
-        q.hi[a] = hn::Mul(p.hi[a], frequency);
-      }
       if constexpr (OneCell::kEnabled) {
-        EvalOutOfLine<Basis, kGrad, !kPlain>(df, plan, octave, q, n, dn);
+        EvalOutOfLine<Basis, kGrad, !kPlain>(df, plan, octave, p, n, dn);
       } else {
         Basis::template Eval<kGrad, !kPlain>(df, plan, BroadcastOctave<!kPlain>(df, plan, octave),
                                              q, n, dn);
