@@ -162,9 +162,9 @@ HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& 
     const auto frequency = hn::Set(dd, octave.frequency);
     TEXGEN_NOISE_UNROLL
     for (int a = 0; a < kDims; ++a) {
-      if (OneCell::kEnabled && (uniform_axes & (1 << a))) continue;
-      q.lo[a] = hn::Mul(p.lo[a], frequency);
-      q.hi[a] = hn::Mul(p.hi[a], frequency);
+      const bool unread = OneCell::kEnabled && (uniform_axes & (1 << a));
+      q.lo[a] = unread ? hn::Zero(dd) : hn::Mul(p.lo[a], frequency);
+      q.hi[a] = unread ? hn::Zero(dd) : hn::Mul(p.hi[a], frequency);
     }
     VF<DF> n = hn::Zero(df);
     VF<DF> dn[kDims];
