@@ -10,6 +10,7 @@
 
 #include <bit>
 #include <cstdint>
+#include <limits>
 
 #include "noise_octaves-inl.h"
 #include "noise_plan.h"
@@ -75,6 +76,10 @@ struct OneCellMemory {
   static constexpr int kSlots = OneCellTraits<Basis>::kEnabled ? kMaxOctaves : 1;
   typename OneCellTraits<Basis>::Corners corners[kSlots];
   int skip[kSlots] = {};
+  /// Advances whenever lane 0's y or z differs from the previous block's (a new row).
+  std::uint64_t row_epoch = 0;
+  double row_yz[2] = {std::numeric_limits<double>::quiet_NaN(),
+                      std::numeric_limits<double>::quiet_NaN()};
   OneCellMemory() {
     if constexpr (OneCellTraits<Basis>::kEnabled) {
       for (auto& c : corners) Basis::ForgetCorners(c);
@@ -137,11 +142,16 @@ HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& 
       uniform_axes = LaneUniformAxes(df, p);
       double p0[kDims];
       for (int a = 0; a < kDims; ++a) p0[a] = hn::GetLane(p.lo[a]);
+      if (!(p0[1] == memory.row_yz[0] && p0[2] == memory.row_yz[1])) {
+        ++memory.row_epoch;
+        memory.row_yz[0] = p0[1];
+        memory.row_yz[1] = p0[2];
+      }
       for (int k = 0; k < plan.octave_count; ++k) {
         if (memory.skip[k] > 0) continue;
         const OctavePlan& octave = plan.octaves[static_cast<std::size_t>(k)];
         Basis::template FindCorners<kGrad>(p0, octave.frequency, octave.key, uniform_axes,
-                                           corners[k]);
+                                           memory.row_epoch, corners[k]);
       }
     }
   }

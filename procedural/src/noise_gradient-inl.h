@@ -263,14 +263,18 @@ struct GradientBasis {
   static constexpr bool kHasOneCellKernel = kDims == 3;
   using Corners = CellCorners;
 
-  /// FindCellCorners: the cell of lane 0 at position p0 (kept if `out` holds already).
+  /// FindCellCorners: the cell of lane 0 at position p0 (kept if `out` holds already);
+  /// `row_epoch` changes whenever lane 0's y or z differs from the previous block's.
   template <bool kGrad>
   static HWY_INLINE void FindCorners(const double* p0, double frequency, std::uint32_t key,
-                                     int uniform_axes, Corners& out) {
-    FindCellCorners<kGrad>(p0, frequency, key, uniform_axes, out);
+                                     int uniform_axes, std::uint64_t row_epoch, Corners& out) {
+    FindCellCorners<kGrad>(p0, frequency, key, uniform_axes, row_epoch, out);
   }
   /// Marks `corners` as holding nothing yet.
-  static void ForgetCorners(Corners& corners) { corners.uniform_axes = -1; }
+  static void ForgetCorners(Corners& corners) {
+    corners.uniform_axes = -1;
+    corners.yz_epoch = kNoRowEpoch;
+  }
 
   /// Eval's result for a batch block (one octave, no periodic axis) whose lanes all lie in the
   /// cell of `corners` (FindCellCorners of lane 0); false, computing nothing, when they do not.

@@ -102,7 +102,7 @@ struct UniformCell {
 struct CellCorners {
   double cell[3];           ///< floor of lane 0's lattice coordinate, per axis
   double q0[3];             ///< lane 0's lattice coordinate (what the rest was found from)
-  double p0[3];             ///< lane 0's position (FindUniformCell: y and z)
+  std::uint64_t yz_epoch;   ///< FindUniformCell: the row epoch its y and z were found in
   int uniform_axes;         ///< LaneUniformAxes bits it was found for; -1: nothing yet
   int gradient[8];          ///< Perlin's gradient number of each corner
   float fraction[3];        ///< lane 0's fraction (used on lane-uniform axes)
@@ -129,6 +129,9 @@ HWY_INLINE bool SameCellCorners(const CellCorners& known, const double* q0, int 
   }
   return true;
 }
+
+/// A CellCorners::yz_epoch that no row epoch equals.
+inline constexpr std::uint64_t kNoRowEpoch = ~std::uint64_t{0};
 
 /// Bits of LaneUniformAxes when y and z both are lane-uniform.
 inline constexpr int kUniformYZ = 6;
@@ -173,19 +176,16 @@ HWY_INLINE void FindUniformAxis(double q, int a, CellCorners& out) {
 /// cell X + 1 (the same corners, so the same bits).
 template <bool kGrad>
 HWY_INLINE void FindUniformCell(const double* p0, double frequency, std::uint32_t octave_key,
-                                CellCorners& out) {
+                                std::uint64_t row_epoch, CellCorners& out) {
   const double x_cell = std::floor(p0[0] * frequency);
-  // The same position gives the same lattice coordinate: compared unscaled.
-  const bool same_yz = out.uniform_axes == kUniformYZ && p0[1] == out.p0[1] && p0[2] == out.p0[2] &&
-                       (!kGrad || out.with_gradient);
+  const bool same_yz = out.yz_epoch == row_epoch && (!kGrad || out.with_gradient);
   UniformCell& cell = out.uniform;
   if (same_yz && x_cell == cell.cell_x) return;
   if (!same_yz) {
     out.uniform_axes = kUniformYZ;
     out.in_cell = true;
     out.with_gradient = kGrad;
-    out.p0[1] = p0[1];
-    out.p0[2] = p0[2];
+    out.yz_epoch = row_epoch;
     FindUniformAxis(p0[1] * frequency, 1, out);
     FindUniformAxis(p0[2] * frequency, 2, out);
     const CellAxisKeys y = ScalarAxisKeys(out.cell[1], 1, 0u);
@@ -217,13 +217,16 @@ HWY_INLINE void FindUniformCell(const double* p0, double frequency, std::uint32_
 /// it already holds (and has the side derivatives, when kGrad asks for them).
 template <bool kGrad>
 HWY_INLINE void FindCellCorners(const double* p0, double frequency, std::uint32_t octave_key,
-                                int uniform_axes, CellCorners& out) {
+                                int uniform_axes, std::uint64_t row_epoch, CellCorners& out) {
   constexpr int kDims = 3;
-  if (uniform_axes == kUniformYZ) return FindUniformCell<kGrad>(p0, frequency, octave_key, out);
+  if (uniform_axes == kUniformYZ) {
+    return FindUniformCell<kGrad>(p0, frequency, octave_key, row_epoch, out);
+  }
   const double q0[kDims] = {p0[0] * frequency, p0[1] * frequency, p0[2] * frequency};
   if (SameCellCorners(out, q0, uniform_axes)) return;
   CellAxisKeys axis_keys[kDims];
   out.uniform_axes = uniform_axes;
+  out.yz_epoch = kNoRowEpoch;
   out.in_cell = true;
   for (int a = 0; a < kDims; ++a) {
     out.q0[a] = q0[a];
