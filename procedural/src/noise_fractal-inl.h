@@ -53,14 +53,17 @@ HWY_INLINE VF<DF> OctaveTerm(DF df, const FractalPlan& plan, VF<DF> n, VF<DF>& d
 }
 
 /// Whether Basis has the one-cell batch kernel (FindCorners, EvalInCell), and its corner data.
+/// kRowAxes: the LaneUniformAxes of a block in a row of a texture on a plane (y and z).
 template <class Basis>
 struct OneCellTraits {
   static constexpr bool kEnabled = false;
+  static constexpr int kRowAxes = -1;
   using Corners = char;
 };
 template <class Basis>
 requires(Basis::kHasOneCellKernel) struct OneCellTraits<Basis> {
   static constexpr bool kEnabled = true;
+  static constexpr int kRowAxes = 6;
   using Corners = typename Basis::Corners;
 };
 
@@ -113,6 +116,96 @@ struct NoiseMemory {
   OneCellMemory<Basis> warp[4];
 };
 
+/// Adds one octave's term of basis value n (and gradient dn) to the fractal sum, where `active`
+/// (when band_limited) and with its amplitude.
+template <int kDims, bool kGrad, class DF>
+HWY_INLINE void AddOctave(DF df, const FractalPlan& plan, const OctavePlan& octave,
+                          VF<DF> amplitude, VF<DF> n, const VF<DF>* dn, bool band_limited,
+                          hn::Mask<DF> active, VF<DF>& sum, VF<DF>* gsum) {
+  VF<DF> dscale;
+  const auto contribution = hn::Mul(amplitude, OctaveTerm(df, plan, n, dscale));
+  // Without a footprint every lane is active: skip the selects (same bits).
+  sum = band_limited ? hn::IfThenElse(active, hn::Add(sum, contribution), sum)
+                     : hn::Add(sum, contribution);
+  if constexpr (kGrad) {
+    const auto factor = hn::Mul(hn::Mul(amplitude, hn::Set(df, octave.frequency_f)), dscale);
+    TEXGEN_NOISE_UNROLL
+    for (int a = 0; a < kDims; ++a) {
+      const auto added = hn::Add(gsum[a], hn::Mul(factor, dn[a]));
+      gsum[a] = band_limited ? hn::IfThenElse(active, added, gsum[a]) : added;
+    }
+  } else {
+    (void)dn, (void)gsum;
+  }
+}
+
+/// The fractal sum's value (and gradient) from its sums of octave terms.
+template <int kDims, bool kGrad, class DF>
+HWY_INLINE void FinishFractalSum(DF df, const FractalPlan& plan, VF<DF> sum, const VF<DF>* gsum,
+                                 VF<DF>& value, VF<DF>* grad) {
+  const auto norm = hn::Set(df, plan.normalisation);
+  value = hn::Mul(hn::Add(sum, hn::Set(df, plan.mean_total)), norm);
+  if constexpr (kGrad) {
+    TEXGEN_NOISE_UNROLL
+    for (int a = 0; a < kDims; ++a) grad[a] = hn::Mul(gsum[a], norm);
+  } else {
+    (void)gsum, (void)grad;
+  }
+}
+
+/// Advances memory's row epoch when lane 0's y or z (p0) differs from the previous block's.
+template <class Basis>
+HWY_INLINE void TrackRow(const double* p0, OneCellMemory<Basis>& memory) {
+  if (!(p0[1] == memory.row_yz[0] && p0[2] == memory.row_yz[1])) {
+    ++memory.row_epoch;
+    memory.row_yz[0] = p0[1];
+    memory.row_yz[1] = p0[2];
+  }
+}
+
+/// FractalSum of a block in a row of a texture (kPlain, y and z lane-uniform: the one-cell
+/// kernel's best case), in one loop over the octaves compiled for it: each octave finds its
+/// cell and evaluates at once. The same bits as FractalSum.
+template <class Basis, bool kGrad, class DF>
+HWY_INLINE void FractalSumOfRow(DF df, const FractalPlan& plan, const Positions<DF>& p,
+                                OneCellMemory<Basis>& memory, VF<DF>& value, VF<DF>* grad) {
+  constexpr int kDims = Basis::kDimensions;
+  constexpr int kRow = OneCellTraits<Basis>::kRowAxes;
+  const DD<DF> dd;
+  double p0[kDims];
+  for (int a = 0; a < kDims; ++a) p0[a] = hn::GetLane(p.lo[a]);
+  TrackRow(p0, memory);
+  auto sum = hn::Zero(df);
+  VF<DF> gsum[kDims];
+  TEXGEN_NOISE_UNROLL
+  for (int a = 0; a < kDims; ++a) gsum[a] = hn::Zero(df);
+  for (int k = 0; k < plan.octave_count; ++k) {
+    const OctavePlan& octave = plan.octaves[static_cast<std::size_t>(k)];
+    VF<DF> n = hn::Zero(df);
+    VF<DF> dn[kDims];
+    bool evaluated = false;
+    if (memory.skip[k] > 0) {
+      --memory.skip[k];
+    } else {
+      Basis::template FindCorners<kGrad>(p0, octave.frequency, octave.key, kRow, memory.row_epoch,
+                                         memory.corners[k]);
+      // Only x is read (the lane-uniform axes are not).
+      const auto frequency = hn::Set(dd, octave.frequency);
+      Positions<DF> q;
+      TEXGEN_NOISE_UNROLL
+      for (int a = 0; a < kDims; ++a) q.lo[a] = q.hi[a] = hn::Zero(dd);
+      q.lo[0] = hn::Mul(p.lo[0], frequency);
+      q.hi[0] = hn::Mul(p.hi[0], frequency);
+      evaluated = Basis::template EvalInCell<kGrad>(df, memory.corners[k], kRow, q, n, dn);
+      if (!evaluated) memory.skip[k] = kOneCellRetryAfter;
+    }
+    if (!evaluated) EvalOutOfLine<Basis, kGrad, false>(df, plan, octave, p, n, dn);
+    AddOctave<kDims, kGrad>(df, plan, octave, hn::Set(df, octave.amplitude), n, dn, false,
+                            hn::FirstN(df, hn::Lanes(df)), sum, gsum);
+  }
+  FinishFractalSum<kDims, kGrad>(df, plan, sum, gsum, value, grad);
+}
+
 /// One fractal sum of Basis at positions p (position units). Octaves faded out by the
 /// footprint contribute the mean of their term; octaves whose weight is 0 in every lane are
 /// skipped (frequencies grow, so all later ones are skipped too). Every lane's bits depend on
@@ -140,13 +233,12 @@ HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& 
     one_cell = kPlain || !plan.periodic;
     if (one_cell) {
       uniform_axes = LaneUniformAxes(df, p);
+      if (kPlain && uniform_axes == OneCell::kRowAxes) {
+        return FractalSumOfRow<Basis, kGrad>(df, plan, p, memory, value, grad);
+      }
       double p0[kDims];
       for (int a = 0; a < kDims; ++a) p0[a] = hn::GetLane(p.lo[a]);
-      if (!(p0[1] == memory.row_yz[0] && p0[2] == memory.row_yz[1])) {
-        ++memory.row_epoch;
-        memory.row_yz[0] = p0[1];
-        memory.row_yz[1] = p0[2];
-      }
+      TrackRow(p0, memory);
       for (int k = 0; k < plan.octave_count; ++k) {
         if (memory.skip[k] > 0) continue;
         const OctavePlan& octave = plan.octaves[static_cast<std::size_t>(k)];
@@ -196,26 +288,9 @@ HWY_INLINE void FractalSum(DF df, const FractalPlan& plan, const Positions<DF>& 
       }
     }
 
-    VF<DF> dscale;
-    const auto contribution = hn::Mul(amplitude, OctaveTerm(df, plan, n, dscale));
-    // Without a footprint every lane is active: skip the selects (same bits).
-    sum = band_limited ? hn::IfThenElse(active, hn::Add(sum, contribution), sum)
-                       : hn::Add(sum, contribution);
-    if constexpr (kGrad) {
-      const auto factor = hn::Mul(hn::Mul(amplitude, hn::Set(df, octave.frequency_f)), dscale);
-      TEXGEN_NOISE_UNROLL
-      for (int a = 0; a < kDims; ++a) {
-        const auto added = hn::Add(gsum[a], hn::Mul(factor, dn[a]));
-        gsum[a] = band_limited ? hn::IfThenElse(active, added, gsum[a]) : added;
-      }
-    }
+    AddOctave<kDims, kGrad>(df, plan, octave, amplitude, n, dn, band_limited, active, sum, gsum);
   }
-  const auto norm = hn::Set(df, plan.normalisation);
-  value = hn::Mul(hn::Add(sum, hn::Set(df, plan.mean_total)), norm);
-  if constexpr (kGrad) {
-    TEXGEN_NOISE_UNROLL
-    for (int a = 0; a < kDims; ++a) grad[a] = hn::Mul(gsum[a], norm);
-  }
+  FinishFractalSum<kDims, kGrad>(df, plan, sum, gsum, value, grad);
 }
 
 /// The whole noise: optional domain warp p' = p + a W(p), then the fractal sum at p'.
