@@ -24,6 +24,7 @@ struct BenchNoiseOptions {
   std::string chart_path;  ///< "" = no chart
   std::size_t points = std::size_t{1} << 20;
   int repeats = 7;
+  int passes = 4;
   int chart_size = 256;
 };
 
@@ -41,10 +42,11 @@ void run_bench_noise(const BenchNoiseOptions& options, const GlobalOptions& glob
   NoiseBenchResult result;
   result.points = options.points;
   result.repeats = options.repeats;
+  result.batch_passes = options.passes;
   result.threads_available = std::thread::hardware_concurrency();
   result.simd_target = procedural::active_simd_target();
 
-  const ThroughputSetup setup{options.repeats, 4096};
+  const ThroughputSetup setup{options.repeats, 4096, options.passes};
   const TextureGrid grid = make_texture_grid(options.points);
   result.throughput =
       measure_throughput(fbm4_spec(), grid, setup, [&progress] { progress.advance(1); });
@@ -79,6 +81,12 @@ void register_bench_noise(CLI::App& bench, const GlobalOptions& global) {
       ->capture_default_str();
   noise->add_option("--repeats", options->repeats, "Timed runs per measurement (median)")
       ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  noise
+      ->add_option("--passes", options->passes,
+                   "Walks of the point grid per timed round of each batch workload (a longer "
+                   "round than the 2-thread arena's wake-up)")
+      ->check(CLI::Range(1, 100))
       ->capture_default_str();
   noise->add_option("--chart-size", options->chart_size, "Chart image edge, pixels")
       ->check(CLI::Range(8, 4096))

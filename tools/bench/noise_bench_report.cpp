@@ -43,6 +43,7 @@ nlohmann::json to_json(const NoiseBenchResult& r) {
       {"simd_target", r.simd_target},
       {"repeats", r.repeats},
       {"points", r.points},
+      {"batch_passes", r.batch_passes},
       {"threads_available", r.threads_available},
   };
   if (!r.chart.empty()) {

@@ -20,6 +20,7 @@ namespace texgen::bench {
 struct NoiseBenchResult {
   std::size_t points = 0;
   int repeats = 0;
+  int batch_passes = 1;  ///< walks of the grid per timed batch round
   unsigned threads_available = 0;
   std::string simd_target;
   ThroughputResult throughput;
@@ -29,7 +30,7 @@ struct NoiseBenchResult {
 
 /// JSON with keys fbm4_msps_1t, fbm4_msps_2t, libnoise_msps_1t, ratio_vs_libnoise,
 /// gradient_cost_ratio, single_point_msps_1t, single_point_vs_libnoise, simd_target,
-/// repeats, points, threads_available (libnoise figures null without libnoise), and
+/// repeats, points, batch_passes, threads_available (libnoise figures null without libnoise), and
 /// "chart": [{method, spp, ms, rms_error}] plus "chart_size" when the chart ran.
 nlohmann::json to_json(const NoiseBenchResult& result);
 

@@ -46,29 +46,34 @@ void evaluate_batch(const tp::NoiseSpec& spec, const TextureGrid& grid, std::siz
   tp::evaluate(spec, points, samples);
 }
 
-/// Every batch of the grid in order, on the calling thread.
+/// Every batch of the grid in order, on the calling thread, `passes` times.
 std::function<void()> serial_batches(const tp::NoiseSpec& spec, const TextureGrid& grid,
-                                     std::size_t batch_size, Outputs& out) {
-  return [&spec, &grid, batch_size, &out] {
+                                     std::size_t batch_size, int passes, Outputs& out) {
+  return [&spec, &grid, batch_size, passes, &out] {
     const std::size_t batches = (grid.size() + batch_size - 1) / batch_size;
-    for (std::size_t b = 0; b < batches; ++b) evaluate_batch(spec, grid, batch_size, b, out);
-    do_not_optimize(out.value.data());
+    for (int pass = 0; pass < passes; ++pass) {
+      for (std::size_t b = 0; b < batches; ++b) evaluate_batch(spec, grid, batch_size, b, out);
+      do_not_optimize(out.value.data());
+    }
   };
 }
 
-/// Every batch of the grid, spread over the threads of `arena`.
+/// Every batch of the grid, spread over the threads of `arena`, `passes` times in one
+/// `execute` (the worker stays awake between passes).
 std::function<void()> parallel_batches(const tp::NoiseSpec& spec, const TextureGrid& grid,
-                                       std::size_t batch_size, Outputs& out,
+                                       std::size_t batch_size, int passes, Outputs& out,
                                        tbb::task_arena& arena) {
-  return [&spec, &grid, batch_size, &out, &arena] {
+  return [&spec, &grid, batch_size, passes, &out, &arena] {
     const std::size_t batches = (grid.size() + batch_size - 1) / batch_size;
     arena.execute([&] {
-      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batches),
-                        [&](const tbb::blocked_range<std::size_t>& range) {
-                          for (std::size_t b = range.begin(); b < range.end(); ++b) {
-                            evaluate_batch(spec, grid, batch_size, b, out);
-                          }
-                        });
+      for (int pass = 0; pass < passes; ++pass) {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, batches),
+                          [&](const tbb::blocked_range<std::size_t>& range) {
+                            for (std::size_t b = range.begin(); b < range.end(); ++b) {
+                              evaluate_batch(spec, grid, batch_size, b, out);
+                            }
+                          });
+      }
     });
     do_not_optimize(out.value.data());
   };
@@ -114,9 +119,9 @@ ThroughputResult measure_throughput(const procedural::NoiseSpec& spec, const Tex
   tbb::task_arena two_threads(2);
 
   std::vector<std::function<void()>> workloads = {
-      serial_batches(spec, grid, setup.batch_size, value_1t),
-      parallel_batches(spec, grid, setup.batch_size, value_2t, two_threads),
-      serial_batches(spec, grid, setup.batch_size, with_gradient),
+      serial_batches(spec, grid, setup.batch_size, setup.batch_passes, value_1t),
+      parallel_batches(spec, grid, setup.batch_size, setup.batch_passes, value_2t, two_threads),
+      serial_batches(spec, grid, setup.batch_size, setup.batch_passes, with_gradient),
       single_points(spec, grid, single),
   };
   auto libnoise = libnoise_workload(spec, grid, peer);
@@ -125,8 +130,9 @@ ThroughputResult measure_throughput(const procedural::NoiseSpec& spec, const Tex
   const std::vector<double> seconds =
       interleaved_median_seconds(setup.repeats, workloads, after_round);
   ThroughputResult result;
-  result.batch_1t = msps(grid.size(), seconds[0]);
-  result.batch_2t = msps(grid.size(), seconds[1]);
+  const std::size_t batch_samples = grid.size() * static_cast<std::size_t>(setup.batch_passes);
+  result.batch_1t = msps(batch_samples, seconds[0]);
+  result.batch_2t = msps(batch_samples, seconds[1]);
   result.gradient_cost_ratio = seconds[2] / seconds[0];
   result.single_point_1t = msps(grid.size(), seconds[3]);
   if (seconds.size() > 4) result.libnoise_1t = msps(grid.size(), seconds[4]);

@@ -17,6 +17,10 @@ namespace texgen::bench {
 struct ThroughputSetup {
   int repeats = 7;                ///< timed rounds (median); >= 1
   std::size_t batch_size = 4096;  ///< points per batch-API call; >= 1
+  /// Walks of the grid per timed round of each batch workload (>= 1): a round of 1M points
+  /// takes ~2 ms on 2 threads, against ~0.1-0.2 ms for the arena to wake its worker, which a
+  /// single walk would charge to the speed-up.
+  int batch_passes = 4;
 };
 
 /// Medians, in millions of samples per second unless stated.
