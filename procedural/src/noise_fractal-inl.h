@@ -63,7 +63,7 @@ struct OneCellTraits {
 template <class Basis>
 requires(Basis::kHasOneCellKernel) struct OneCellTraits<Basis> {
   static constexpr bool kEnabled = true;
-  static constexpr int kRowAxes = 6;
+  static constexpr int kRowAxes = Basis::kRowAxes;
   using Corners = typename Basis::Corners;
 };
 

@@ -262,6 +262,8 @@ struct GradientBasis {
   /// Batch blocks whose lanes share a lattice cell can take FindCorners + EvalInCell (3D).
   static constexpr bool kHasOneCellKernel = kDims == 3;
   using Corners = CellCorners;
+  /// LaneUniformAxes of a block in a row of a texture on a plane, which FindUniformCell serves.
+  static constexpr int kRowAxes = kUniformYZ;
 
   /// FindCellCorners: the cell of lane 0 at position p0 (kept if `out` holds already);
   /// `row_epoch` changes whenever lane 0's y or z differs from the previous block's.

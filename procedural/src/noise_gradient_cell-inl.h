@@ -3,9 +3,9 @@
 // pixels wide). The corner hashes and gradients are then the same for every lane, so they are
 // computed once in scalar code and the vector work is the per-lane fraction, fade, dot and
 // blend. Axes that hold one number in every lane (y and z along a row of a texture on a plane)
-// are scalars throughout; when both y and z do, the whole y-z blend of each x side is (see
-// noise_gradient_sides-inl.h), and a lane costs its x fraction, fade and one lerp. Every lane
-// gets the same bits as GradientBasis<3>::Eval gives it. Per-target header.
+// are scalars throughout; when both y and z do, the whole y-z blend of each x side is a scalar
+// too (see noise_gradient_sides-inl.h), and a lane costs its x fraction, fade and one lerp. Every
+// lane gets the same bits as GradientBasis<3>::Eval gives it. Per-target header.
 
 #if defined(TEXGEN_NOISE_GRADIENT_CELL_INL_H_) == defined(HWY_TARGET_TOGGLE)
 #ifdef TEXGEN_NOISE_GRADIENT_CELL_INL_H_
@@ -89,8 +89,8 @@ inline float FadeOf(float t, float t_minus_one) {
   return t * t * t * inner;
 }
 
-/// What the lane-uniform kernel (GradientInUniformCell) reads of a cell: small, so that a block
-/// can keep it while the next block's cells are found.
+/// What the lane-uniform kernel (GradientInUniformCell) reads of a cell, together in a few
+/// cache lines.
 struct UniformCell {
   double cell_x;                ///< floor of lane 0's x lattice coordinate
   bool in_cell;                 ///< the y and z fractions are below 1 (not rounded up)
