@@ -17,9 +17,7 @@ include(cmake/Warnings.cmake)
 
 add_subdirectory(core)
 add_subdirectory(procedural)
-if(EXISTS ${PROJECT_SOURCE_DIR}/surfaces/CMakeLists.txt)
-  add_subdirectory(surfaces)
-endif()
+add_subdirectory(surfaces)
 add_subdirectory(tools)
 
 if(TEXGEN_BUILD_TESTS)

@@ -4,7 +4,7 @@
 # and its preview.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-"$root/scripts/build.sh" release
+"$root/scripts/build.sh" release texgen  # only what the demo runs; scripts/test.sh builds the rest
 texgen="$root/build/release/tools/texgen"
 "$texgen" solid marble -o out
 "$texgen" preview out --name marble --mesh sphere -o out/marble_preview.png

@@ -4,12 +4,14 @@ include(GoogleTest)
 
 set(TEXGEN_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
 
+# texgen_test_suite(NAME DIR LIBS...): every *_test.cpp under DIR (its rooms included).
 function(texgen_test_suite name dir)
-  file(GLOB sources CONFIGURE_DEPENDS ${dir}/*_test.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*_test.cpp)
   if(NOT sources)
     return()
   endif()
   add_executable(${name} ${sources})
+  target_include_directories(${name} PRIVATE ${dir})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main texgen_compile_options)
   target_compile_definitions(${name} PRIVATE
     TEXGEN_EXE="$<TARGET_FILE:texgen>"
@@ -20,9 +22,8 @@ endfunction()
 
 texgen_test_suite(core_tests core texgen::core TBB::tbb)
 texgen_test_suite(procedural_tests procedural texgen::procedural texgen::core hwy::hwy TBB::tbb)
-if(TARGET texgen_surfaces)
-  texgen_test_suite(surfaces_tests surfaces texgen::surfaces texgen::procedural texgen::core TBB::tbb)
-endif()
+texgen_test_suite(surfaces_tests surfaces texgen::surfaces texgen::procedural texgen::core TBB::tbb)
+texgen_test_suite(preview_tests preview texgen::preview texgen::surfaces texgen::core TBB::tbb)
 texgen_test_suite(cli_tests cli texgen::core)
 if(TARGET cli_tests)
   add_dependencies(cli_tests texgen)

@@ -13,7 +13,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 
 #include "texgen/core/texture_set.hpp"
-#include "texgen/surfaces/surface_mesh.hpp"
+#include "texgen/surfaces/mesh/surface_mesh.hpp"
 
 namespace texgen::surfaces::testing {
 

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "texgen/surfaces/surface_mesh.hpp"
+#include "texgen/surfaces/mesh/surface_mesh.hpp"
 
 namespace texgen::surfaces::testing {
 

@@ -19,11 +19,11 @@
 #include "texgen/core/scaled_field.hpp"
 #include "texgen/core/text_file.hpp"
 #include "texgen/procedural/solid.hpp"
-#include "texgen/surfaces/atlas_bake.hpp"
-#include "texgen/surfaces/mesh_import.hpp"
-#include "texgen/surfaces/mesh_repair.hpp"
-#include "texgen/surfaces/textured_mesh.hpp"
-#include "texgen/surfaces/uv_atlas.hpp"
+#include "texgen/surfaces/atlas/uv_atlas.hpp"
+#include "texgen/surfaces/bake/atlas_bake.hpp"
+#include "texgen/surfaces/io/import.hpp"
+#include "texgen/surfaces/mesh/repair.hpp"
+#include "texgen/surfaces/texturing/textured_mesh.hpp"
 
 namespace texgen::cli {
 namespace {

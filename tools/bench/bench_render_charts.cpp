@@ -10,7 +10,7 @@
 #include "bench_timing.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/core/progress.hpp"
-#include "texgen/surfaces/atlas_bake.hpp"
+#include "texgen/surfaces/bake/atlas_bake.hpp"
 
 namespace texgen::bench {
 namespace {

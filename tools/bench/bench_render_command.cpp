@@ -21,7 +21,7 @@
 #include "texgen/core/progress.hpp"
 #include "texgen/core/text_file.hpp"
 #include "texgen/core/texture_set.hpp"
-#include "texgen/surfaces/preview_output.hpp"
+#include "texgen/surfaces/preview/output.hpp"
 
 namespace texgen::cli {
 namespace {

@@ -17,7 +17,7 @@
 #include "bench_timing.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/procedural/solid.hpp"
-#include "texgen/surfaces/preview_output.hpp"
+#include "texgen/surfaces/preview/output.hpp"
 
 namespace texgen::bench {
 namespace {

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "bench_render_scenes.hpp"
-#include "texgen/surfaces/preview_render.hpp"
+#include "texgen/surfaces/preview/render.hpp"
 
 namespace texgen::bench {
 

@@ -7,7 +7,7 @@
 #include <functional>
 
 #include "bench_render_scenes.hpp"
-#include "texgen/surfaces/preview_render.hpp"
+#include "texgen/surfaces/preview/render.hpp"
 
 namespace texgen::bench {
 

@@ -8,7 +8,7 @@
 
 #include "bench_render_scenes.hpp"
 #include "bench_timing.hpp"
-#include "texgen/surfaces/preview_render.hpp"
+#include "texgen/surfaces/preview/render.hpp"
 
 namespace texgen::bench {
 namespace {

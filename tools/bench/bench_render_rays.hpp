@@ -9,8 +9,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "texgen/surfaces/preview_camera.hpp"
-#include "texgen/surfaces/preview_scene.hpp"
+#include "texgen/surfaces/preview/camera.hpp"
+#include "texgen/surfaces/preview/scene.hpp"
 
 namespace texgen::bench {
 

@@ -11,8 +11,8 @@
 #include "texgen/core/progress.hpp"
 #include "texgen/core/scaled_field.hpp"
 #include "texgen/procedural/solid.hpp"
-#include "texgen/surfaces/mesh_import.hpp"
-#include "texgen/surfaces/textured_mesh.hpp"
+#include "texgen/surfaces/io/import.hpp"
+#include "texgen/surfaces/texturing/textured_mesh.hpp"
 
 namespace texgen::bench {
 

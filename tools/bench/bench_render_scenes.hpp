@@ -10,12 +10,12 @@
 #include <glm/vec3.hpp>
 
 #include "texgen/core/field.hpp"
-#include "texgen/surfaces/preview_camera.hpp"
-#include "texgen/surfaces/preview_lights.hpp"
-#include "texgen/surfaces/preview_maps.hpp"
-#include "texgen/surfaces/preview_material.hpp"
-#include "texgen/surfaces/preview_scene.hpp"
-#include "texgen/surfaces/surface_mesh.hpp"
+#include "texgen/surfaces/mesh/surface_mesh.hpp"
+#include "texgen/surfaces/preview/camera.hpp"
+#include "texgen/surfaces/preview/lights.hpp"
+#include "texgen/surfaces/preview/maps.hpp"
+#include "texgen/surfaces/preview/material.hpp"
+#include "texgen/surfaces/preview/scene.hpp"
 
 namespace texgen::bench {
 

@@ -13,8 +13,8 @@
 
 #include "global_options.hpp"
 #include "mesh_texture_command.hpp"
-#include "texgen/surfaces/mesh_import.hpp"
-#include "texgen/surfaces/mesh_info.hpp"
+#include "texgen/surfaces/io/import.hpp"
+#include "texgen/surfaces/mesh/info.hpp"
 
 namespace texgen::cli {
 

@@ -17,9 +17,9 @@
 #include "texgen/core/scaled_field.hpp"
 #include "texgen/core/staged_files.hpp"
 #include "texgen/core/texture_set.hpp"
-#include "texgen/surfaces/mesh_generators.hpp"
-#include "texgen/surfaces/mesh_import.hpp"
-#include "texgen/surfaces/textured_mesh.hpp"
+#include "texgen/surfaces/io/import.hpp"
+#include "texgen/surfaces/mesh/generators.hpp"
+#include "texgen/surfaces/texturing/textured_mesh.hpp"
 
 namespace texgen::cli {
 

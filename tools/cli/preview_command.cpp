@@ -24,9 +24,9 @@
 #include "texgen/core/text_file.hpp"
 #include "texgen/core/texture_set_reader.hpp"
 #include "texgen/procedural/solid.hpp"
-#include "texgen/surfaces/mesh_import.hpp"
-#include "texgen/surfaces/preview_output.hpp"
-#include "texgen/surfaces/preview_render.hpp"
+#include "texgen/surfaces/io/import.hpp"
+#include "texgen/surfaces/preview/output.hpp"
+#include "texgen/surfaces/preview/render.hpp"
 
 namespace texgen::cli {
 

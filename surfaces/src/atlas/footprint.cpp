@@ -1,0 +1,91 @@
+#include "atlas/footprint.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace texgen::surfaces::detail {
+
+namespace {
+
+// floor() as an int for |x| < 2^31 (std::floor is a library call without SSE4.1).
+int floor_int(double x) {
+  const int truncated = static_cast<int>(x);
+  return static_cast<double>(truncated) > x ? truncated - 1 : truncated;
+}
+
+// Sets the texels the triangle (columns from a, rows from b) touches, in the transposed mask
+// (one row per column strip, so that each strip is one span of bits). In the strip of columns
+// [lo, hi] the triangle's rows range over its corners inside the strip and the points where
+// its edges cross the strip's sides.
+void scan_triangle(const std::array<double, 3>& a, const std::array<double, 3>& b, int strips,
+                   int cells, BitMask& columns) {
+  struct Edge {
+    double a0, a1, b0, da, db;  // from corner k to corner k + 1
+    bool crosses_columns;       // false when the edge is vertical (along a strip)
+  };
+  std::array<Edge, 3> edges{};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::size_t j = k == 2 ? 0 : k + 1;
+    edges[k] = {a[k], a[j], b[k], a[j] - a[k], b[j] - b[k], a[k] != a[j]};
+  }
+  const double a_min = std::min({a[0], a[1], a[2]});
+  const double a_max = std::max({a[0], a[1], a[2]});
+  const int first = std::max(0, floor_int(a_min - kFootprintMargin));
+  const int last = std::min(strips - 1, floor_int(a_max + kFootprintMargin));
+  for (int s = first; s <= last; ++s) {
+    const double lo = s - kFootprintMargin;
+    const double hi = s + 1 + kFootprintMargin;
+    double low = std::numeric_limits<double>::infinity();
+    double high = -low;
+    auto add = [&](double y) {
+      low = std::min(low, y);
+      high = std::max(high, y);
+    };
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (a[k] >= lo && a[k] <= hi) add(b[k]);
+    }
+    for (const Edge& e : edges) {
+      if (!e.crosses_columns) continue;
+      if ((e.a0 - lo) * (e.a1 - lo) <= 0.0) add(e.b0 + (lo - e.a0) / e.da * e.db);
+      if ((e.a0 - hi) * (e.a1 - hi) <= 0.0) add(e.b0 + (hi - e.a0) / e.da * e.db);
+    }
+    if (low > high) continue;
+    const int cell_low = std::max(0, floor_int(low - kFootprintMargin));
+    const int cell_high = std::min(cells - 1, floor_int(high + kFootprintMargin));
+    columns.set_span(s, cell_low, std::max(cell_low, cell_high + 1));
+  }
+}
+
+}  // namespace
+
+FootprintSize footprint_size(const ChartLayout& layout, double texels_per_uv) {
+  double max_x = 0.0;
+  double max_y = 0.0;
+  for (const glm::dvec2& t : layout.uv) {
+    max_x = std::max(max_x, t.x * texels_per_uv);
+    max_y = std::max(max_y, t.y * texels_per_uv);
+  }
+  return {floor_int(max_x + kFootprintMargin) + 1, floor_int(max_y + kFootprintMargin) + 1};
+}
+
+Footprint chart_footprint(const ChartLayout& layout, double texels_per_uv) {
+  const FootprintSize size = footprint_size(layout, texels_per_uv);
+  Footprint fp;
+  fp.width = size.width;
+  fp.height = size.height;
+  fp.columns = BitMask(fp.height, fp.width);
+  for (const auto& corner : layout.corners) {
+    std::array<double, 3> x{}, y{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      x[k] = layout.uv[corner[k]].x * texels_per_uv;
+      y[k] = layout.uv[corner[k]].y * texels_per_uv;
+    }
+    scan_triangle(x, y, fp.width, fp.height, fp.columns);
+  }
+  fp.mask = fp.columns.transposed();
+  return fp;
+}
+
+}  // namespace texgen::surfaces::detail
