@@ -1,21 +1,22 @@
 # texgen::surfaces — meshes (OpenMesh): import/export, inspection, repair, generators (mesh/,
-# io/), the uv atlas (atlas/), baking a field into it (bake/), displacement (displacement/)
-# and mesh in -> textured mesh out (texturing/).
+# io/), the uv atlas (atlas/), baking a field into it (bake/), displacement (displacement/),
+# mesh in -> textured mesh out (texturing/) and discrete Laplacians (laplacian/).
 # texgen::preview — the Phong preview renderer (Embree), a target of its own (preview/), so
 # what makes textures does not carry the renderer.
 find_package(TinyGLTF REQUIRED CONFIG)  # Debian libtinygltf-dev
 
-set(surfaces_rooms mesh io atlas bake displacement texturing)
+set(surfaces_rooms mesh io atlas bake displacement texturing laplacian)
 list(TRANSFORM surfaces_rooms APPEND "/*.cpp" OUTPUT_VARIABLE surfaces_globs)
 list(TRANSFORM surfaces_globs PREPEND "src/")
 file(GLOB surfaces_sources CONFIGURE_DEPENDS ${surfaces_globs})
 add_library(texgen_surfaces ${surfaces_sources})
 add_library(texgen::surfaces ALIAS texgen_surfaces)
 target_include_directories(texgen_surfaces PUBLIC include PRIVATE src)
-# TinyGLTF is PUBLIC so tests (and later exporters) can write glTF fixtures with it.
+# TinyGLTF is PUBLIC so tests (and later exporters) can write glTF fixtures with it; Eigen
+# because the laplacian/ headers expose its sparse matrices and vectors.
 target_link_libraries(texgen_surfaces
-  PUBLIC texgen::procedural texgen::core OpenMeshCore glm::glm TinyGLTF::TinyGLTF
-  PRIVATE Eigen3::Eigen TBB::tbb texgen_compile_options)
+  PUBLIC texgen::procedural texgen::core OpenMeshCore glm::glm TinyGLTF::TinyGLTF Eigen3::Eigen
+  PRIVATE TBB::tbb texgen_compile_options)
 
 file(GLOB preview_sources CONFIGURE_DEPENDS src/preview/*.cpp)
 add_library(texgen_preview ${preview_sources})
