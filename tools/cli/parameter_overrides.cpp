@@ -2,6 +2,8 @@
 
 #include "parameter_overrides.hpp"
 
+#include <charconv>
+
 #include "texgen/core/error.hpp"
 
 namespace texgen::cli {
@@ -21,6 +23,17 @@ nlohmann::json parse_assignments(const std::vector<std::string>& assignments) {
     result[key] = value.is_discarded() ? nlohmann::json(text) : std::move(value);
   }
   return result;
+}
+
+std::uint64_t parse_seed(const std::string& text, std::uint64_t fallback) {
+  if (text.empty()) return fallback;
+  std::uint64_t seed = 0;
+  const char* const end = text.data() + text.size();
+  const auto [next, error] = std::from_chars(text.data(), end, seed);
+  if (error != std::errc() || next != end) {
+    throw core::Error("--seed " + text, "must be a whole number from 0 to 2^64-1");
+  }
+  return seed;
 }
 
 nlohmann::json apply_overrides(nlohmann::json base, const nlohmann::json& overrides) {

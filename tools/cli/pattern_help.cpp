@@ -65,21 +65,25 @@ const procedural::PatternInfo* find_pattern(const std::string& name) {
   return nullptr;
 }
 
-std::string pattern_names() {
+std::string pattern_names() { return catalog_names(procedural::solid_patterns()); }
+
+std::string pattern_summary() { return catalog_summary(procedural::solid_patterns()); }
+
+std::string catalog_names(const std::vector<procedural::PatternInfo>& catalog) {
   std::string names;
-  for (const procedural::PatternInfo& pattern : procedural::solid_patterns()) {
+  for (const procedural::PatternInfo& pattern : catalog) {
     names += (names.empty() ? "" : ", ") + pattern.name;
   }
   return names;
 }
 
-std::string pattern_summary() {
+std::string catalog_summary(const std::vector<procedural::PatternInfo>& catalog) {
   std::size_t width = 0;
-  for (const procedural::PatternInfo& pattern : procedural::solid_patterns()) {
+  for (const procedural::PatternInfo& pattern : catalog) {
     width = std::max(width, pattern.name.size());
   }
   std::ostringstream text;
-  for (const procedural::PatternInfo& pattern : procedural::solid_patterns()) {
+  for (const procedural::PatternInfo& pattern : catalog) {
     text << "  " << pattern.name << std::string(width + 2 - pattern.name.size(), ' ')
          << pattern.description << "\n";
   }
@@ -98,11 +102,15 @@ std::string pattern_details(const procedural::PatternInfo& pattern) {
 }
 
 std::string all_pattern_details() {
+  return catalog_details(procedural::solid_patterns(), procedural::solid_preset_names());
+}
+
+std::string catalog_details(const std::vector<procedural::PatternInfo>& catalog,
+                            const std::vector<std::string>& presets) {
   std::ostringstream text;
-  for (const procedural::PatternInfo& pattern : procedural::solid_patterns()) {
+  for (const procedural::PatternInfo& pattern : catalog) {
     text << pattern_details(pattern) << "\n";
   }
-  const std::vector<std::string> presets = procedural::solid_preset_names();
   if (!presets.empty()) {
     text << "Shipped presets (--preset NAME):";
     for (const std::string& preset : presets) {

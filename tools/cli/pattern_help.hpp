@@ -3,6 +3,7 @@
 /// Help text for the solid patterns, generated from procedural::solid_patterns().
 
 #include <string>
+#include <vector>
 
 #include "texgen/procedural/solid.hpp"
 
@@ -23,5 +24,13 @@ std::string pattern_details(const procedural::PatternInfo& pattern);
 
 /// pattern_details() of every pattern, then the shipped preset names.
 std::string all_pattern_details();
+
+/// "a, b, ...": the names of `catalog`, in order.
+std::string catalog_names(const std::vector<procedural::PatternInfo>& catalog);
+/// One line per entry of `catalog`: "  name    description".
+std::string catalog_summary(const std::vector<procedural::PatternInfo>& catalog);
+/// pattern_details() of every entry of `catalog`, then `presets` (shipped preset names).
+std::string catalog_details(const std::vector<procedural::PatternInfo>& catalog,
+                            const std::vector<std::string>& presets);
 
 }  // namespace texgen::cli

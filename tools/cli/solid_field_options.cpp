@@ -34,16 +34,7 @@ std::string resolve_pattern(const SolidFieldRequest& request,
 /// --seed S, or the preset's seed, or 0.
 std::uint64_t resolve_seed(const SolidFieldRequest& request,
                            const std::optional<procedural::SolidPreset>& preset) {
-  if (request.seed.empty()) {
-    return preset ? preset->seed.value_or(0) : 0;
-  }
-  std::uint64_t seed = 0;
-  const char* const end = request.seed.data() + request.seed.size();
-  const auto [next, error] = std::from_chars(request.seed.data(), end, seed);
-  if (error != std::errc() || next != end) {
-    throw core::Error("--seed " + request.seed, "must be a whole number from 0 to 2^64-1");
-  }
-  return seed;
+  return parse_seed(request.seed, preset ? preset->seed.value_or(0) : 0);
 }
 
 }  // namespace

@@ -13,30 +13,10 @@
 #include <nlohmann/json.hpp>
 
 #include "texgen/core/field.hpp"
+#include "texgen/procedural/parameters.hpp"
+#include "texgen/procedural/presets.hpp"
 
 namespace texgen::procedural {
-
-/// Documentation of one pattern parameter: shown by `--help`, checked by make_solid.
-struct ParameterInfo {
-  std::string name;         ///< key in presets and `--set k=v`
-  std::string unit;         ///< e.g. "object units", "cycles/unit", "" for unitless
-  std::string description;  ///< one line
-  /// Its JSON type is the parameter's type: a number (a float; integers are accepted), a
-  /// string (one of `choices`), an array of 3 numbers (a vector; min/max bound each
-  /// component), or an array of colour stops (a ramp, see color_ramp.hpp).
-  nlohmann::json default_value;
-  double min = 0.0;  ///< inclusive range for numbers (ignored for strings / ramps)
-  double max = 0.0;
-  /// Allowed values of a string parameter (empty for other kinds).
-  std::vector<std::string> choices = {};
-};
-
-/// A solid pattern and its parameters.
-struct PatternInfo {
-  std::string name;         ///< "marble", "granite", ...
-  std::string description;  ///< one line
-  std::vector<ParameterInfo> parameters;
-};
 
 /// Every solid pattern, in a stable order.
 const std::vector<PatternInfo>& solid_patterns();
@@ -65,12 +45,8 @@ struct SolidOptions {
 std::unique_ptr<core::Field> make_solid(const std::string& name, const nlohmann::json& parameters,
                                         const SolidOptions& options);
 
-/// A preset file: `{"pattern": "...", "seed": N (optional), "parameters": {...}}`.
-struct SolidPreset {
-  std::string pattern;                                   ///< a name from solid_patterns()
-  std::optional<std::uint64_t> seed;                     ///< seed stored in the preset, if any
-  nlohmann::json parameters = nlohmann::json::object();  ///< pattern parameters
-};
+/// A solid preset file: `{"pattern": "...", "seed": N (optional), "parameters": {...}}`.
+using SolidPreset = Preset;
 
 /// Checks the preset form (not the parameters: make_solid does). `context` names the source
 /// in errors. Throws core::Error.

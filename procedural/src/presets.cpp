@@ -1,4 +1,5 @@
-// Preset files {"pattern", "seed"?, "parameters"}: parsing, the shipped folder, lookup by name.
+// Preset files {"pattern", "seed"?, "parameters"}: parsing, listing a folder, lookup by name;
+// the solid presets' shipped folder.
 
 #include <algorithm>
 #include <fstream>
@@ -25,14 +26,14 @@ nlohmann::json read_json_file(const std::filesystem::path& path) {
 
 }  // namespace
 
-SolidPreset parse_solid_preset(const nlohmann::json& preset, const std::string& context) {
+Preset parse_preset(const nlohmann::json& preset, const std::string& context) {
   if (!preset.is_object()) throw core::Error(context, kPresetForm);
   for (auto it = preset.begin(); it != preset.end(); ++it) {
     if (it.key() != "pattern" && it.key() != "seed" && it.key() != "parameters") {
       throw core::Error(context, "unknown key \"" + it.key() + "\"; " + kPresetForm);
     }
   }
-  SolidPreset result;
+  Preset result;
   if (!preset.contains("pattern") || !preset["pattern"].is_string()) {
     throw core::Error(context, std::string("missing or non-string \"pattern\"; ") + kPresetForm);
   }
@@ -59,34 +60,46 @@ std::filesystem::path solid_preset_directory() {
   return TEXGEN_PRESET_DIR;
 }
 
-std::vector<std::string> solid_preset_names() {
+std::vector<std::string> preset_names(const std::filesystem::path& folder) {
   std::vector<std::string> names;
   std::error_code error;
-  for (const auto& entry : std::filesystem::directory_iterator(solid_preset_directory(), error)) {
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
     if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
   }
   std::sort(names.begin(), names.end());
   return names;
 }
 
-SolidPreset load_solid_preset(const std::string& name_or_path) {
+Preset load_preset(const std::string& name_or_path, const std::filesystem::path& folder) {
   std::filesystem::path path = name_or_path;
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) {
     std::string stem = name_or_path;
     if (path.extension() == ".json") stem = path.stem().string();
-    path = solid_preset_directory() / (stem + ".json");
+    path = folder / (stem + ".json");
     if (name_or_path.find('/') != std::string::npos ||
         !std::filesystem::is_regular_file(path, error)) {
       std::string names;
-      for (const std::string& name : solid_preset_names())
+      for (const std::string& name : preset_names(folder))
         names += (names.empty() ? "" : ", ") + name;
       throw core::Error(
           "preset \"" + name_or_path + "\"",
           "no such file and no shipped preset of that name; shipped presets: " + names);
     }
   }
-  return parse_solid_preset(read_json_file(path), "preset " + path.string());
+  return parse_preset(read_json_file(path), "preset " + path.string());
+}
+
+SolidPreset parse_solid_preset(const nlohmann::json& preset, const std::string& context) {
+  return parse_preset(preset, context);
+}
+
+std::vector<std::string> solid_preset_names() {
+  return preset_names(solid_preset_directory());
+}
+
+SolidPreset load_solid_preset(const std::string& name_or_path) {
+  return load_preset(name_or_path, solid_preset_directory());
 }
 
 }  // namespace texgen::procedural

@@ -1,15 +1,16 @@
 // ParameterInfo builders and the ParameterReader that validates a pattern's JSON parameters.
 
-#include "solid_parameters.h"
+#include "texgen/procedural/parameters.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "solid_format.h"
 #include "texgen/core/error.hpp"
 
-namespace texgen::procedural::solid_impl {
+namespace texgen::procedural {
 namespace {
 
 enum class Kind { number, choice, vector, ramp };
@@ -23,7 +24,8 @@ Kind kind_of(const ParameterInfo& info) {
 }
 
 std::string range_text(const ParameterInfo& info) {
-  return "[" + format_number(info.min) + ", " + format_number(info.max) + "]";
+  return "[" + solid_impl::format_number(info.min) + ", " + solid_impl::format_number(info.max) +
+         "]";
 }
 
 std::string joined(const std::vector<std::string>& names) {
@@ -87,8 +89,9 @@ ParameterInfo ramp_parameter(std::string name, std::string description,
           0.0};
 }
 
-ParameterReader::ParameterReader(const PatternInfo& pattern, const nlohmann::json& given)
-    : pattern_(&pattern) {
+ParameterReader::ParameterReader(const PatternInfo& pattern, const nlohmann::json& given,
+                                 std::string kind)
+    : pattern_(&pattern), kind_(std::move(kind)) {
   if (!given.is_null() && !given.is_object()) {
     throw core::Error(generator() + " parameters",
                       "expected a JSON object {\"name\": value, ...}, got " + given.dump());
@@ -199,4 +202,4 @@ std::string ParameterReader::subject(const std::string& name) const {
   return generator() + " parameter \"" + name + "\"";
 }
 
-}  // namespace texgen::procedural::solid_impl
+}  // namespace texgen::procedural

@@ -1,0 +1,321 @@
+// Explicit and IMEX stepping with scheme choice, steady-state stop and blow-up recovery.
+
+#include "texgen/surfaces/reaction_diffusion/simulate.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include <Eigen/SparseCholesky>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+#include <tbb/task_arena.h>
+
+#include "texgen/core/error.hpp"
+#include "texgen/surfaces/reaction_diffusion/stability.hpp"
+
+namespace texgen::surfaces::rd {
+namespace {
+
+constexpr double kRunaway = 1e6;  // a concentration beyond this is a blow-up
+
+std::string number(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.4g", v);
+  return buffer;
+}
+
+/// Lower bounds keep the concentrations physical (Turk clamps b at 0; Meinhardt divides by b).
+double floor_a(const Reaction&) { return 0.0; }
+double floor_b(const Reaction& r) { return r.model == ReactionModel::meinhardt ? 1e-6 : 0.0; }
+
+/// A bound on the reaction Jacobian's spectral radius where the pattern lives.
+double reaction_stiffness(const Reaction& r) {
+  const Stability s = analyse_stability(r);
+  auto norm = [&](double a, double b) {
+    const double h = 1e-6;
+    double f1, g1, f2, g2;
+    react(r, r.beta, a + h, b, f1, g1);
+    react(r, r.beta, a - h, b, f2, g2);
+    const double fa = (f1 - f2) / (2 * h), ga = (g1 - g2) / (2 * h);
+    react(r, r.beta, a, b + h, f1, g1);
+    react(r, r.beta, a, b - h, f2, g2);
+    const double fb = (f1 - f2) / (2 * h), gb = (g1 - g2) / (2 * h);
+    return std::max(std::abs(fa) + std::abs(fb), std::abs(ga) + std::abs(gb));
+  };
+  double bound = 0.0;
+  if (s.has_steady_state) bound = norm(s.a, s.b);
+  if (r.model == ReactionModel::gray_scott) bound = std::max({bound, norm(0.5, 0.25), norm(1.0, 0.0)});
+  if (r.model == ReactionModel::turk) bound = std::max(bound, norm(r.initial_a, r.initial_b));
+  return std::max(bound, 1e-12);
+}
+
+/// du/dt of every cell into (da, db); returns max |du/dt| over unfrozen cells.
+double rates(const Reaction& r, const DiffusionOperator& op, const std::vector<double>& beta,
+             const std::vector<std::uint8_t>& frozen, const Concentrations& s,
+             std::vector<double>& da, std::vector<double>& db, bool with_diffusion = true) {
+  const auto n = static_cast<std::size_t>(op.mass.size());
+  const int* outer = op.stiffness.outerIndexPtr();
+  const int* inner = op.stiffness.innerIndexPtr();
+  const double* value = op.stiffness.valuePtr();
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, n, 1024), 0.0,
+      [&](const tbb::blocked_range<std::size_t>& range, double worst) {
+        for (std::size_t i = range.begin(); i < range.end(); ++i) {
+          double la = 0.0, lb = 0.0;
+          if (with_diffusion) {
+            for (int k = outer[i]; k < outer[i + 1]; ++k) {
+              la += value[k] * s.a[inner[k]];
+              lb += value[k] * s.b[inner[k]];
+            }
+            const double inverse_mass = 1.0 / op.mass[static_cast<Eigen::Index>(i)];
+            la *= inverse_mass;
+            lb *= inverse_mass;
+          }
+          double f, g;
+          react(r, beta[i], s.a[i], s.b[i], f, g);
+          da[i] = f + r.diffusion_a * la;
+          db[i] = g + r.diffusion_b * lb;
+          // A concentration held at its floor does not move down: that is not change.
+          if (s.a[i] <= floor_a(r) && da[i] < 0.0) da[i] = 0.0;
+          if (s.b[i] <= floor_b(r) && db[i] < 0.0) db[i] = 0.0;
+          if (frozen.empty() || frozen[i] == 0) {
+            worst = std::max({worst, std::abs(da[i]), std::abs(db[i])});
+          }
+          if (!std::isfinite(da[i]) || !std::isfinite(db[i])) worst = HUGE_VAL;
+        }
+        return worst;
+      },
+      [](double x, double y) { return std::max(x, y); });
+}
+
+bool is_frozen(const std::vector<std::uint8_t>& frozen, std::size_t i) {
+  return !frozen.empty() && frozen[i] != 0;
+}
+
+/// True when every concentration is finite and below the runaway bound.
+bool healthy(const Concentrations& s) {
+  for (std::size_t i = 0; i < s.a.size(); ++i) {
+    if (!(std::abs(s.a[i]) < kRunaway) || !(std::abs(s.b[i]) < kRunaway)) return false;
+  }
+  return true;
+}
+
+/// (M - dt D L) factorised once per species; frozen cells pinned by a huge mass.
+class ImplicitDiffusion {
+ public:
+  ImplicitDiffusion(const DiffusionOperator& op, const std::vector<std::uint8_t>& frozen,
+                    double diffusion, double dt)
+      : mass_(op.mass) {
+    for (Eigen::Index i = 0; i < mass_.size(); ++i) {
+      if (is_frozen(frozen, static_cast<std::size_t>(i))) mass_[i] *= 1e12;
+    }
+    Eigen::SparseMatrix<double> system = -dt * diffusion * Eigen::SparseMatrix<double>(op.stiffness);
+    for (Eigen::Index i = 0; i < mass_.size(); ++i) system.coeffRef(i, i) += mass_[i];
+    solver_.compute(system);
+    if (solver_.info() != Eigen::Success) {
+      throw core::Error("reaction-diffusion implicit step",
+                        "the sparse Cholesky factorisation failed (a cell of zero area?)");
+    }
+  }
+  /// u ← (M - dt D L)⁻¹ M (u + dt r).
+  void solve(std::vector<double>& u, const std::vector<double>& rate, double dt) const {
+    Eigen::VectorXd rhs(mass_.size());
+    for (Eigen::Index i = 0; i < rhs.size(); ++i) {
+      rhs[i] = mass_[i] * (u[static_cast<std::size_t>(i)] + dt * rate[static_cast<std::size_t>(i)]);
+    }
+    const Eigen::VectorXd x = solver_.solve(rhs);
+    for (Eigen::Index i = 0; i < x.size(); ++i) u[static_cast<std::size_t>(i)] = x[i];
+  }
+
+ private:
+  Eigen::VectorXd mass_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
+};
+
+}  // namespace
+
+double unit_hash(std::uint64_t seed, std::uint64_t index) {
+  std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + index + 0x632BE59BD9B4E019ull;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+Concentrations initial_state(const Reaction& r, std::uint64_t seed,
+                             const std::vector<Eigen::Vector3d>& positions, double area,
+                             std::vector<double>& beta) {
+  const std::size_t n = positions.size();
+  Concentrations s{std::vector<double>(n, r.initial_a), std::vector<double>(n, r.initial_b)};
+  beta.assign(n, r.beta);
+  switch (r.model) {
+    case ReactionModel::turk:
+      for (std::size_t i = 0; i < n; ++i) {
+        beta[i] = r.beta + r.beta_jitter * (2.0 * unit_hash(seed, i) - 1.0);
+      }
+      break;
+    case ReactionModel::meinhardt: {
+      const Stability st = analyse_stability(r);
+      const double a0 = st.has_steady_state ? st.a : 1.0, b0 = st.has_steady_state ? st.b : 1.0;
+      for (std::size_t i = 0; i < n; ++i) {
+        s.a[i] = a0 * (1.0 + 0.01 * (2.0 * unit_hash(seed, 2 * i) - 1.0));
+        s.b[i] = b0 * (1.0 + 0.01 * (2.0 * unit_hash(seed, 2 * i + 1) - 1.0));
+      }
+      break;
+    }
+    case ReactionModel::gray_scott: {
+      constexpr double kSide = 8.0;
+      Eigen::Vector3d lo = Eigen::Vector3d::Constant(HUGE_VAL), hi = -lo;
+      for (const auto& p : positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+      const auto squares = static_cast<std::size_t>(std::max(1.0, 0.1 * area / (kSide * kSide)));
+      std::vector<Eigen::Vector3d> centres(squares);
+      for (std::size_t k = 0; k < squares; ++k) {
+        for (int axis = 0; axis < 3; ++axis) {
+          centres[k][axis] = lo[axis] + (hi[axis] - lo[axis]) * unit_hash(seed ^ 0xabcdefull, 3 * k + axis);
+        }
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        for (const auto& c : centres) {
+          if ((positions[i] - c).cwiseAbs().maxCoeff() <= 0.5 * kSide) {
+            s.a[i] = 0.5;
+            s.b[i] = 0.25;
+          }
+        }
+        s.b[i] += 0.01 * unit_hash(seed, i);
+      }
+      break;
+    }
+  }
+  return s;
+}
+
+double residual(const Reaction& r, const DiffusionOperator& op, const std::vector<double>& beta,
+                const std::vector<std::uint8_t>& frozen, const Concentrations& s) {
+  std::vector<double> da(s.a.size()), db(s.b.size());
+  return rates(r, op, beta, frozen, s, da, db);
+}
+
+StepReport simulate(const Reaction& r, const DiffusionOperator& op, const std::vector<double>& beta,
+                    const std::vector<std::uint8_t>& frozen, const StepControls& c,
+                    Concentrations& s, core::Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::size_t n = s.a.size();
+  if (n == 0 || static_cast<std::size_t>(op.mass.size()) != n || beta.size() != n ||
+      (!frozen.empty() && frozen.size() != n)) {
+    throw core::Error("reaction-diffusion simulation", "state, operator and beta sizes differ");
+  }
+  StepReport report;
+  const double d_max = std::max(r.diffusion_a, r.diffusion_b);
+  const double stiffness = reaction_stiffness(r);
+  report.explicit_limit = 2.0 / (d_max * op.max_eigenvalue + stiffness);
+  const double explicit_dt = 0.9 * report.explicit_limit;
+  const double reaction_dt = 0.2 / stiffness;  // explicit reaction: accurate, well inside 2/|J|
+  bool implicit = false;
+  if (c.scheme == "imex") {
+    implicit = true;
+    report.why = "asked (--set scheme=imex)";
+  } else if (c.scheme == "explicit") {
+    report.why = "asked (--set scheme=explicit)";
+  } else {
+    implicit = reaction_dt > 2.0 * explicit_dt;
+    report.why = std::string(implicit ? "imex" : "explicit") + ": the explicit limit " +
+                 number(report.explicit_limit) + " (2 / (D·λmax), λmax " +
+                 number(op.max_eigenvalue) + ") against the reaction's step " +
+                 number(reaction_dt) + " (0.2 / |J|)";
+  }
+  double dt = c.dt > 0.0 ? c.dt : (implicit ? reaction_dt : explicit_dt);
+  if (c.dt > 0.0 && !implicit && c.dt > report.explicit_limit) {
+    report.why += "; the step asked, " + number(c.dt) + ", exceeds the explicit limit " +
+                  number(report.explicit_limit) + ": the implicit path takes it";
+    implicit = true;
+  }
+
+  tbb::task_arena arena(c.threads == 0 ? tbb::task_arena::automatic : c.threads);
+  arena.execute([&] {
+    std::vector<double> da(n), db(n);
+    std::unique_ptr<ImplicitDiffusion> solve_a, solve_b;
+    auto factorise = [&] {
+      solve_a = std::make_unique<ImplicitDiffusion>(op, frozen, r.diffusion_a, dt);
+      solve_b = std::make_unique<ImplicitDiffusion>(op, frozen, r.diffusion_b, dt);
+    };
+    if (implicit) factorise();
+    Concentrations checkpoint = s;
+    double checkpoint_time = 0.0;
+    long checkpoint_steps = 0;
+    const long check_every = implicit ? 10 : 50;
+    std::size_t progress_done = 0;
+    const double fa = floor_a(r), fb = floor_b(r);
+    while (report.time < c.max_time) {
+      double worst = 0.0;
+      for (long k = 0; k < check_every && report.time < c.max_time; ++k) {
+        if (implicit) {
+          worst = rates(r, op, beta, frozen, s, da, db, false);
+          solve_a->solve(s.a, da, dt);
+          solve_b->solve(s.b, db, dt);
+          for (std::size_t i = 0; i < n; ++i) {
+            s.a[i] = std::max(s.a[i], fa);
+            s.b[i] = std::max(s.b[i], fb);
+          }
+        } else {
+          worst = rates(r, op, beta, frozen, s, da, db);
+          tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
+            for (std::size_t i = range.begin(); i < range.end(); ++i) {
+              if (is_frozen(frozen, i)) continue;
+              s.a[i] = std::max(s.a[i] + dt * da[i], fa);
+              s.b[i] = std::max(s.b[i] + dt * db[i], fb);
+            }
+          });
+        }
+        report.time += dt;
+        ++report.steps;
+      }
+      if (!healthy(s) || !std::isfinite(worst)) {
+        // Blow-up: back to the last good state with a smaller step, implicit after two.
+        if (++report.recoveries > 8) {
+          throw core::Error("reaction-diffusion simulation",
+                            "the concentrations blow up even with steps of " + number(dt) +
+                                " time units; the parameters make the system run away");
+        }
+        s = checkpoint;
+        report.time = checkpoint_time;
+        report.steps = checkpoint_steps;
+        dt *= 0.5;
+        if (!implicit && report.recoveries >= 2) implicit = true;
+        report.why += "; blow-up at t = " + number(report.time) + " caught, dt halved to " +
+                      number(dt) + (implicit ? " (imex)" : "");
+        if (implicit) factorise();
+        continue;
+      }
+      // The residual of the implicit path: rates with diffusion, at the new state.
+      report.residual = implicit ? residual(r, op, beta, frozen, s) : worst;
+      checkpoint = s;
+      checkpoint_time = report.time;
+      checkpoint_steps = report.steps;
+      const auto done = static_cast<std::size_t>(1000.0 * report.time / c.max_time);
+      if (done > progress_done) progress.advance(done - progress_done), progress_done = done;
+      if (report.residual < c.tolerance) {
+        report.steady = true;
+        break;
+      }
+    }
+    if (progress_done < 1000) progress.advance(1000 - progress_done);
+  });
+  report.scheme = implicit ? "imex" : "explicit";
+  report.dt = dt;
+  report.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return report;
+}
+
+nlohmann::json StepReport::to_json() const {
+  return {{"scheme", scheme},       {"why", why},     {"dt", dt},
+          {"explicit_limit", explicit_limit}, {"steps", steps}, {"time", time},
+          {"residual", residual},   {"steady", steady}, {"recoveries", recoveries},
+          {"seconds", seconds}};
+}
+
+}  // namespace texgen::surfaces::rd
