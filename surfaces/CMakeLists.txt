@@ -1,11 +1,12 @@
 # texgen::surfaces — meshes (OpenMesh): import/export, inspection, repair, generators (mesh/,
-# io/), the uv atlas (atlas/), baking a field into it (bake/), displacement (displacement/)
-# and mesh in -> textured mesh out (texturing/).
+# io/), the uv atlas (atlas/), baking a field into it (bake/), displacement (displacement/),
+# mesh in -> textured mesh out (texturing/), closest-point queries (closest_point/, Embree's
+# BVH, linked privately) and isotropic remeshing to a target edge length (remesh/).
 # texgen::preview — the Phong preview renderer (Embree), a target of its own (preview/), so
 # what makes textures does not carry the renderer.
 find_package(TinyGLTF REQUIRED CONFIG)  # Debian libtinygltf-dev
 
-set(surfaces_rooms mesh io atlas bake displacement texturing)
+set(surfaces_rooms mesh io atlas bake displacement texturing closest_point remesh)
 list(TRANSFORM surfaces_rooms APPEND "/*.cpp" OUTPUT_VARIABLE surfaces_globs)
 list(TRANSFORM surfaces_globs PREPEND "src/")
 file(GLOB surfaces_sources CONFIGURE_DEPENDS ${surfaces_globs})
@@ -15,7 +16,7 @@ target_include_directories(texgen_surfaces PUBLIC include PRIVATE src)
 # TinyGLTF is PUBLIC so tests (and later exporters) can write glTF fixtures with it.
 target_link_libraries(texgen_surfaces
   PUBLIC texgen::procedural texgen::core OpenMeshCore glm::glm TinyGLTF::TinyGLTF
-  PRIVATE Eigen3::Eigen TBB::tbb texgen_compile_options)
+  PRIVATE Eigen3::Eigen TBB::tbb embree OpenMeshTools texgen_compile_options)
 
 file(GLOB preview_sources CONFIGURE_DEPENDS src/preview/*.cpp)
 add_library(texgen_preview ${preview_sources})
