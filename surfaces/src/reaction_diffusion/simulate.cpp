@@ -8,11 +8,11 @@
 #include <cstdio>
 #include <memory>
 
-#include <Eigen/SparseCholesky>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 #include <tbb/task_arena.h>
+#include <Eigen/SparseCholesky>
 
 #include "texgen/core/error.hpp"
 #include "texgen/surfaces/reaction_diffusion/stability.hpp"
@@ -20,7 +20,8 @@
 namespace texgen::surfaces::rd {
 namespace {
 
-constexpr double kRunaway = 1e6;  // a concentration beyond this is a blow-up
+constexpr double kRunaway = 1e6;           // a concentration beyond this is a blow-up
+constexpr double kImplicitStepCost = 8.0;  // explicit steps per IMEX step, same wall time
 
 std::string number(double v) {
   char buffer[32];
@@ -29,8 +30,12 @@ std::string number(double v) {
 }
 
 /// Lower bounds keep the concentrations physical (Turk clamps b at 0; Meinhardt divides by b).
-double floor_a(const Reaction&) { return 0.0; }
-double floor_b(const Reaction& r) { return r.model == ReactionModel::meinhardt ? 1e-6 : 0.0; }
+double floor_a(const Reaction&) {
+  return 0.0;
+}
+double floor_b(const Reaction& r) {
+  return r.model == ReactionModel::meinhardt ? 1e-6 : 0.0;
+}
 
 /// A bound on the reaction Jacobian's spectral radius where the pattern lives.
 double reaction_stiffness(const Reaction& r) {
@@ -48,7 +53,8 @@ double reaction_stiffness(const Reaction& r) {
   };
   double bound = 0.0;
   if (s.has_steady_state) bound = norm(s.a, s.b);
-  if (r.model == ReactionModel::gray_scott) bound = std::max({bound, norm(0.5, 0.25), norm(1.0, 0.0)});
+  if (r.model == ReactionModel::gray_scott)
+    bound = std::max({bound, norm(0.5, 0.25), norm(1.0, 0.0)});
   if (r.model == ReactionModel::turk) bound = std::max(bound, norm(r.initial_a, r.initial_b));
   return std::max(bound, 1e-12);
 }
@@ -113,7 +119,8 @@ class ImplicitDiffusion {
     for (Eigen::Index i = 0; i < mass_.size(); ++i) {
       if (is_frozen(frozen, static_cast<std::size_t>(i))) mass_[i] *= 1e12;
     }
-    Eigen::SparseMatrix<double> system = -dt * diffusion * Eigen::SparseMatrix<double>(op.stiffness);
+    Eigen::SparseMatrix<double> system =
+        -dt * diffusion * Eigen::SparseMatrix<double>(op.stiffness);
     for (Eigen::Index i = 0; i < mass_.size(); ++i) system.coeffRef(i, i) += mass_[i];
     solver_.compute(system);
     if (solver_.info() != Eigen::Success) {
@@ -175,7 +182,8 @@ Concentrations initial_state(const Reaction& r, std::uint64_t seed,
       std::vector<Eigen::Vector3d> centres(squares);
       for (std::size_t k = 0; k < squares; ++k) {
         for (int axis = 0; axis < 3; ++axis) {
-          centres[k][axis] = lo[axis] + (hi[axis] - lo[axis]) * unit_hash(seed ^ 0xabcdefull, 3 * k + axis);
+          centres[k][axis] =
+              lo[axis] + (hi[axis] - lo[axis]) * unit_hash(seed ^ 0xabcdefull, 3 * k + axis);
         }
       }
       for (std::size_t i = 0; i < n; ++i) {
@@ -221,7 +229,8 @@ StepReport simulate(const Reaction& r, const DiffusionOperator& op, const std::v
   } else if (c.scheme == "explicit") {
     report.why = "asked (--set scheme=explicit)";
   } else {
-    implicit = reaction_dt > 2.0 * explicit_dt;
+    // An implicit step (two sparse Cholesky solves) costs about as much as 8 explicit ones.
+    implicit = reaction_dt > kImplicitStepCost * explicit_dt;
     report.why = std::string(implicit ? "imex" : "explicit") + ": the explicit limit " +
                  number(report.explicit_limit) + " (2 / (D·λmax), λmax " +
                  number(op.max_eigenvalue) + ") against the reaction's step " +
@@ -251,7 +260,9 @@ StepReport simulate(const Reaction& r, const DiffusionOperator& op, const std::v
     const double fa = floor_a(r), fb = floor_b(r);
     while (report.time < c.max_time) {
       double worst = 0.0;
+      Concentrations before;
       for (long k = 0; k < check_every && report.time < c.max_time; ++k) {
+        if (k == check_every - 1 || report.time + dt >= c.max_time) before = s;
         if (implicit) {
           worst = rates(r, op, beta, frozen, s, da, db, false);
           solve_a->solve(s.a, da, dt);
@@ -290,8 +301,13 @@ StepReport simulate(const Reaction& r, const DiffusionOperator& op, const std::v
         if (implicit) factorise();
         continue;
       }
-      // The residual of the implicit path: rates with diffusion, at the new state.
-      report.residual = implicit ? residual(r, op, beta, frozen, s) : worst;
+      // The residual is the last step's change per time unit: a concentration held at its
+      // floor (Turk's b at 0) does not count as changing, whatever its rate says.
+      report.residual = 0.0;
+      for (std::size_t i = 0; i < n && !before.a.empty(); ++i) {
+        report.residual = std::max({report.residual, std::abs(s.a[i] - before.a[i]) / dt,
+                                    std::abs(s.b[i] - before.b[i]) / dt});
+      }
       checkpoint = s;
       checkpoint_time = report.time;
       checkpoint_steps = report.steps;
@@ -306,15 +322,20 @@ StepReport simulate(const Reaction& r, const DiffusionOperator& op, const std::v
   });
   report.scheme = implicit ? "imex" : "explicit";
   report.dt = dt;
-  report.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }
 
 nlohmann::json StepReport::to_json() const {
-  return {{"scheme", scheme},       {"why", why},     {"dt", dt},
-          {"explicit_limit", explicit_limit}, {"steps", steps}, {"time", time},
-          {"residual", residual},   {"steady", steady}, {"recoveries", recoveries},
+  return {{"scheme", scheme},
+          {"why", why},
+          {"dt", dt},
+          {"explicit_limit", explicit_limit},
+          {"steps", steps},
+          {"time", time},
+          {"residual", residual},
+          {"steady", steady},
+          {"recoveries", recoveries},
           {"seconds", seconds}};
 }
 

@@ -20,27 +20,27 @@ nlohmann::json ramp(std::initializer_list<std::pair<double, const char*>> stops)
 }
 
 /// Parameters every system has: scale, resolution, stepping and look.
-void add_common(std::vector<ParameterInfo>& p, double domain, double tolerance,
+void add_common(std::vector<ParameterInfo>& p, double domain, double tolerance, double max_time,
                 const char* show, nlohmann::json default_ramp) {
   p.push_back(number_parameter("domain", "pattern units",
                                "pattern units across the tile (2D) or the mesh's largest extent",
                                domain, 1.0, 1e5));
   p.push_back(number_parameter("edges_per_wavelength", "",
-                               "simulation cells (2D) or mesh edges per predicted wavelength",
-                               10.0, 3.0, 64.0));
+                               "simulation cells (2D) or mesh edges per predicted wavelength", 10.0,
+                               3.0, 64.0));
   p.push_back(number_parameter("tolerance", "concentration / time unit",
                                "steady state: every |da/dt| and |db/dt| below this", tolerance,
                                1e-12, 1.0));
   p.push_back(number_parameter("max_time", "time units",
                                "time simulated at most per stage (stops earlier at steady state)",
-                               200000.0, 1.0, 1e8));
+                               max_time, 1.0, 1e8));
   p.push_back(choice_parameter("scheme",
                                "time stepping: auto (chosen from the stability limits), explicit "
                                "(forward Euler) or imex (implicit diffusion, explicit reaction)",
                                "auto", {"auto", "explicit", "imex"}));
   p.push_back(number_parameter("dt", "time units",
-                               "time step; 0 = the largest stable step of the chosen scheme",
-                               0.0, 0.0, 1e4));
+                               "time step; 0 = the largest stable step of the chosen scheme", 0.0,
+                               0.0, 1e4));
   p.push_back(choice_parameter("show", "species mapped to colour and height", show, {"a", "b"}));
   p.push_back(choice_parameter("invert", "map 1 - t instead of t", "false", {"false", "true"}));
   p.push_back(ramp_parameter("color_ramp", "colour at t = normalised concentration",
@@ -52,24 +52,27 @@ void add_common(std::vector<ParameterInfo>& p, double domain, double tolerance,
 
 void add_turk(std::vector<ParameterInfo>& p, const std::string& prefix, double rate) {
   p.push_back(number_parameter(prefix + "rate", "1 / time unit",
-                               "Turk's s: reaction speed; the wavelength scales as 1/sqrt(s)",
-                               rate, 1e-5, 1.0));
+                               "Turk's s: reaction speed; the wavelength scales as 1/sqrt(s)", rate,
+                               1e-5, 1.0));
   if (!prefix.empty()) return;
-  p.push_back(number_parameter("beta", "", "Turk's mean beta", 12.0, 0.0, 15.99));
+  // β = 12 with Turk's Da, Db and s sits exactly on the Turing threshold (linear theory
+  // predicts no growth there); 12.2 is the and the tests' reference.
+  p.push_back(number_parameter("beta", "", "Turk's mean beta (12 is the Turing threshold)", 12.2,
+                               0.0, 15.99));
   p.push_back(number_parameter("beta_jitter", "",
                                "beta is uniform in beta ± this per cell (the random seed of the "
                                "pattern)",
                                0.1, 0.0, 4.0));
-  p.push_back(number_parameter("diffusion_a", "pattern units² / time unit",
-                               "Da (a: the inhibitor)", 0.125, 1e-6, 100.0));
-  p.push_back(number_parameter("diffusion_b", "pattern units² / time unit",
-                               "Db (b: the activator)", 0.03125, 1e-6, 100.0));
+  p.push_back(number_parameter("diffusion_a", "pattern units² / time unit", "Da (a: the inhibitor)",
+                               0.125, 1e-6, 100.0));
+  p.push_back(number_parameter("diffusion_b", "pattern units² / time unit", "Db (b: the activator)",
+                               0.03125, 1e-6, 100.0));
 }
 
 PatternInfo spots_info() {
   PatternInfo info{"spots", "Turk's Turing spots (1991): s(16 - ab), s(ab - b - beta)", {}};
   add_turk(info.parameters, "", 0.0125);
-  add_common(info.parameters, 120.0, 1e-5, "a",
+  add_common(info.parameters, 120.0, 1e-5, 60000.0, "a",
              ramp({{0.0, "#efe3c8"}, {0.45, "#d9b77a"}, {0.6, "#4a2c14"}, {1.0, "#20120a"}}));
   return info;
 }
@@ -85,11 +88,11 @@ PatternInfo stripes_info() {
                                0.0, 10.0));
   p.push_back(number_parameter("sigma", "", "basic activator production σ", 0.0, 0.0, 1.0));
   p.push_back(number_parameter("nu", "", "inhibitor decay over the activator's", 2.0, 0.01, 100.0));
-  p.push_back(number_parameter("diffusion_a", "pattern units² / time unit",
-                               "Da (a: the activator)", 0.01, 1e-6, 100.0));
+  p.push_back(number_parameter("diffusion_a", "pattern units² / time unit", "Da (a: the activator)",
+                               0.01, 1e-6, 100.0));
   p.push_back(number_parameter("diffusion_b", "pattern units² / time unit",
                                "Db (b: the inhibitor, faster)", 0.4, 1e-6, 100.0));
-  add_common(p, 120.0, 1e-6, "a",
+  add_common(p, 120.0, 1e-6, 20000.0, "a",
              ramp({{0.0, "#f2efe6"}, {0.45, "#e8dfc8"}, {0.55, "#2b2b2b"}, {1.0, "#111111"}}));
   return info;
 }
@@ -102,11 +105,11 @@ PatternInfo gray_scott_info() {
   auto& p = info.parameters;
   p.push_back(number_parameter("feed", "1 / time unit", "F: feed rate of a", 0.0367, 0.0, 0.3));
   p.push_back(number_parameter("kill", "1 / time unit", "k: removal rate of b", 0.0649, 0.0, 0.3));
-  p.push_back(number_parameter("diffusion_a", "pattern units² / time unit", "Da", 0.2, 1e-6,
-                               100.0));
-  p.push_back(number_parameter("diffusion_b", "pattern units² / time unit", "Db", 0.1, 1e-6,
-                               100.0));
-  add_common(p, 200.0, 1e-6, "b",
+  p.push_back(
+      number_parameter("diffusion_a", "pattern units² / time unit", "Da", 0.2, 1e-6, 100.0));
+  p.push_back(
+      number_parameter("diffusion_b", "pattern units² / time unit", "Db", 0.1, 1e-6, 100.0));
+  add_common(p, 200.0, 1e-6, 15000.0, "b",
              ramp({{0.0, "#0b1d33"}, {0.35, "#2d6a8a"}, {0.7, "#e8c872"}, {1.0, "#fff6dc"}}));
   return info;
 }
@@ -120,12 +123,16 @@ PatternInfo cascade_info() {
   add_turk(p, "", 0.005);
   add_turk(p, "second_", 0.02);
   p.push_back(number_parameter("freeze_level", "",
-                               "cells whose normalised first-stage b exceeds this stay frozen",
-                               0.5, 0.0, 1.0));
+                               "cells whose normalised first-stage b exceeds this stay frozen", 0.5,
+                               0.0, 1.0));
   p.push_back(number_parameter("frozen_t", "", "ramp position of frozen cells", 0.5, 0.0, 1.0));
-  add_common(p, 160.0, 1e-5, "a",
-             ramp({{0.0, "#e9c27a"}, {0.4, "#d9a04c"}, {0.5, "#a8642a"}, {0.6, "#a8642a"},
-                   {0.75, "#2a1a0e"}, {1.0, "#120a05"}}));
+  add_common(p, 160.0, 1e-5, 40000.0, "a",
+             ramp({{0.0, "#e9c27a"},
+                   {0.4, "#d9a04c"},
+                   {0.5, "#a8642a"},
+                   {0.6, "#a8642a"},
+                   {0.75, "#2a1a0e"},
+                   {1.0, "#120a05"}}));
   return info;
 }
 
@@ -145,7 +152,8 @@ System make_system(const std::string& name, const nlohmann::json& parameters, st
     valid += (valid.empty() ? "" : ", ") + candidate.name;
   }
   if (info == nullptr) {
-    throw core::Error("reaction-diffusion system \"" + name + "\"", "unknown; valid systems: " + valid);
+    throw core::Error("reaction-diffusion system \"" + name + "\"",
+                      "unknown; valid systems: " + valid);
   }
   procedural::ParameterReader read(*info, parameters, "rd");
   System system;
@@ -200,7 +208,9 @@ System make_system(const std::string& name, const nlohmann::json& parameters, st
   return system;
 }
 
-std::filesystem::path preset_directory() { return TEXGEN_RD_PRESET_DIR; }
+std::filesystem::path preset_directory() {
+  return TEXGEN_RD_PRESET_DIR;
+}
 
 procedural::Preset load_preset(const std::string& name_or_path) {
   return procedural::load_preset(name_or_path, preset_directory());

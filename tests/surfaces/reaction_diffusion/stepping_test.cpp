@@ -1,0 +1,76 @@
+// Time stepping where it fails: a step above the explicit limit, and explicit against IMEX
+// where both are stable.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "texgen/surfaces/reaction_diffusion/grid.hpp"
+#include "texgen/surfaces/reaction_diffusion/simulate.hpp"
+
+namespace texgen::surfaces::rd {
+namespace {
+
+struct SmallGrid {
+  DiffusionOperator op = periodic_grid_operator(32, 1.0);
+  std::vector<Eigen::Vector3d> positions;
+  SmallGrid() {
+    for (int j = 0; j < 32; ++j)
+      for (int i = 0; i < 32; ++i) positions.emplace_back(i + 0.5, j + 0.5, 0.0);
+  }
+};
+
+Reaction turk() {
+  Reaction r;
+  r.beta = 12.2;
+  return r;
+}
+
+bool all_finite(const Concentrations& s) {
+  for (std::size_t i = 0; i < s.a.size(); ++i) {
+    if (!std::isfinite(s.a[i]) || !std::isfinite(s.b[i])) return false;
+  }
+  return true;
+}
+
+TEST(RdStepping, AStepAboveTheExplicitLimitIsHandled) {
+  SmallGrid grid;
+  std::vector<double> beta;
+  Concentrations s = initial_state(turk(), 5, grid.positions, 1024.0, beta);
+  StepControls c;
+  c.scheme = "explicit";
+  c.max_time = 500.0;
+  c.dt = 8.0;  // the limit is 2 / (0.125 · 8 + |J|) ≈ 1.8
+  const StepReport report = simulate(turk(), grid.op, beta, {}, c, s, core::Progress::silent());
+  EXPECT_LT(report.explicit_limit, 2.0);
+  EXPECT_EQ(report.scheme, "imex") << report.why;  // the implicit path takes the step
+  EXPECT_NE(report.why.find("exceeds the explicit limit"), std::string::npos) << report.why;
+  EXPECT_TRUE(all_finite(s));
+}
+
+TEST(RdStepping, ExplicitAndImexAgreeWhereBothAreStable) {
+  SmallGrid grid;
+  std::vector<double> beta;
+  const Concentrations start = initial_state(turk(), 7, grid.positions, 1024.0, beta);
+  StepControls c;
+  c.max_time = 300.0;
+  c.dt = 0.05;
+  c.tolerance = 0.0;
+  Concentrations explicit_state = start, imex_state = start;
+  c.scheme = "explicit";
+  simulate(turk(), grid.op, beta, {}, c, explicit_state, core::Progress::silent());
+  c.scheme = "imex";
+  simulate(turk(), grid.op, beta, {}, c, imex_state, core::Progress::silent());
+  double worst = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < start.a.size(); ++i) {
+    worst = std::max(worst, std::abs(explicit_state.b[i] - imex_state.b[i]));
+    scale = std::max(scale, std::abs(explicit_state.b[i] - start.b[i]));
+  }
+  ASSERT_GT(scale, 0.0);
+  // Both are first order in dt: they differ by O(dt), far below the change itself.
+  EXPECT_LT(worst, 0.02 * scale + 1e-3) << worst << " vs change " << scale;
+}
+
+}  // namespace
+}  // namespace texgen::surfaces::rd
