@@ -12,7 +12,9 @@ namespace {
 
 constexpr int kMaxCells = 4096;
 
-int wrap(int i, int n) { return ((i % n) + n) % n; }
+int wrap(int i, int n) {
+  return ((i % n) + n) % n;
+}
 
 /// Catmull-Rom weights and their derivatives at fraction f of the middle interval.
 void catmull_rom(double f, double w[4], double dw[4]) {
@@ -30,9 +32,13 @@ void catmull_rom(double f, double w[4], double dw[4]) {
 class GridField final : public core::Field {
  public:
   GridField(const GridPattern& grid, const System& system, double extent)
-      : n_(grid.cells), t_(grid.pattern.t), ramp_(system.color_ramp),
-        amplitude_(static_cast<float>(system.height_amplitude)), extent_(extent),
-        name_("rd:" + system.name), parameters_(system.parameters) {
+      : n_(grid.cells),
+        t_(grid.pattern.t),
+        ramp_(system.color_ramp),
+        amplitude_(static_cast<float>(system.height_amplitude)),
+        extent_(extent),
+        name_("rd:" + system.name),
+        parameters_(system.parameters) {
     parameters_["grid_cells"] = grid.cells;
     parameters_["tile_extent"] = extent;
   }
@@ -68,7 +74,8 @@ class GridField final : public core::Field {
       o.color = ramp_.evaluate(static_cast<float>(t));
       o.height = amplitude_ * static_cast<float>(2.0 * t - 1.0);
       const double scale = clamped ? 0.0 : 2.0 * static_cast<double>(amplitude_) * n_ / extent_;
-      o.height_gradient = glm::vec3(static_cast<float>(scale * tx), static_cast<float>(scale * ty), 0.0f);
+      o.height_gradient =
+          glm::vec3(static_cast<float>(scale * tx), static_cast<float>(scale * ty), 0.0f);
     }
   }
   float height_amplitude() const override { return amplitude_; }
@@ -110,13 +117,13 @@ DiffusionOperator periodic_grid_operator(int n, double h) {
 }
 
 GridPattern grow_on_grid(const System& system, int threads, core::Progress& progress, int cells) {
-  const double wavelength = predicted_wavelength(system);
+  const double wavelength = resolution_wavelength(system);
   if (cells <= 0) {
     const double wanted = std::ceil(system.domain * system.edges_per_wavelength / wavelength);
     if (!(wanted <= kMaxCells)) {
       throw core::Error("rd:" + system.name + " grid",
-                        "the domain of " + std::to_string(system.domain) +
-                            " pattern units holds " + std::to_string(system.domain / wavelength) +
+                        "the domain of " + std::to_string(system.domain) + " pattern units holds " +
+                            std::to_string(system.domain / wavelength) +
                             " wavelengths and would need " + std::to_string(wanted) +
                             " cells per side (at most " + std::to_string(kMaxCells) +
                             "); lower domain or edges_per_wavelength");

@@ -17,7 +17,9 @@
 namespace texgen::surfaces::rd {
 namespace {
 
-glm::dvec3 to_glm(const TriMesh::Point& p) { return {p[0], p[1], p[2]}; }
+glm::dvec3 to_glm(const TriMesh::Point& p) {
+  return {p[0], p[1], p[2]};
+}
 
 double surface_area(const TriMesh& mesh) {
   double area = 0.0;
@@ -60,10 +62,13 @@ std::vector<glm::dvec3> vertex_gradients(const TriMesh& mesh, const std::vector<
 class MeshField final : public core::Field {
  public:
   MeshField(const MeshPattern& grown, const System& system, double largest_extent)
-      : locator_(grown.simulation), t_(grown.pattern.t),
-        gradient_(vertex_gradients(grown.simulation, grown.pattern.t)), ramp_(system.color_ramp),
+      : locator_(grown.simulation),
+        t_(grown.pattern.t),
+        gradient_(vertex_gradients(grown.simulation, grown.pattern.t)),
+        ramp_(system.color_ramp),
         amplitude_(static_cast<float>(system.height_amplitude * largest_extent)),
-        name_("rd:" + system.name), parameters_(system.parameters) {}
+        name_("rd:" + system.name),
+        parameters_(system.parameters) {}
 
   void evaluate(std::span<const core::SurfaceSample> samples,
                 std::span<core::FieldSample> out) const override {
@@ -107,7 +112,7 @@ MeshPattern grow_on_mesh(const SurfaceMesh& mesh, const System& system, int thre
   MeshPattern out;
   const ObjectFrame frame = unit_object_frame(mesh);
   out.pattern_per_object = system.domain * frame.scale;
-  const double wavelength = predicted_wavelength(system);
+  const double wavelength = resolution_wavelength(system);
   const double area = surface_area(mesh.mesh) * out.pattern_per_object * out.pattern_per_object;
   if (!(area >= hexagonal_spot_area(wavelength))) {
     throw core::Error("rd:" + system.name + " on " + mesh.source,

@@ -47,6 +47,17 @@ double predicted_wavelength(const System& system, Stability* stability) {
   throw core::Error("rd:" + system.name + " parameters", s.failure);
 }
 
+double resolution_wavelength(const System& system) {
+  double wavelength = predicted_wavelength(system);
+  if (system.cascade) {
+    System second = system;
+    second.first = system.handover.second;
+    second.cascade = false;
+    wavelength = std::min(wavelength, predicted_wavelength(second));
+  }
+  return wavelength;
+}
+
 GrownPattern grow_pattern(const System& system, const DiffusionOperator& op,
                           const std::vector<Eigen::Vector3d>& positions, int threads,
                           core::Progress& progress) {
@@ -66,8 +77,8 @@ GrownPattern grow_pattern(const System& system, const DiffusionOperator& op,
       out.frozen[i] = static_cast<double>(out.t[i]) > system.handover.freeze_level ? 1 : 0;
     }
     std::vector<double> second_beta;
-    const Concentrations fresh =
-        initial_state(system.handover.second, system.seed + 1, positions, op.mass.sum(), second_beta);
+    const Concentrations fresh = initial_state(system.handover.second, system.seed + 1, positions,
+                                               op.mass.sum(), second_beta);
     for (std::size_t i = 0; i < out.t.size(); ++i) {
       if (out.frozen[i] == 0) out.state.a[i] = fresh.a[i], out.state.b[i] = fresh.b[i];
     }
@@ -95,12 +106,12 @@ nlohmann::json GrownPattern::to_json() const {
   for (const StepReport& stage : stages) stage_reports.push_back(stage.to_json());
   std::size_t frozen_cells = 0;
   for (std::uint8_t f : frozen) frozen_cells += f;
-  nlohmann::json j = {{"stability", stability.to_json()},
-                      {"wavelength", wavelength},
-                      {"wavelength_source", stability.turing_unstable
-                                                ? "linear stability: fastest-growing mode"
-                                                : "Gray-Scott estimate: 4π·sqrt(Db/(F+k))"},
-                      {"stages", stage_reports}};
+  nlohmann::json j = {
+      {"stability", stability.to_json()},
+      {"wavelength", wavelength},
+      {"wavelength_source", stability.turing_unstable ? "linear stability: fastest-growing mode"
+                                                      : "Gray-Scott estimate: 4π·sqrt(Db/(F+k))"},
+      {"stages", stage_reports}};
   if (!frozen.empty()) j["frozen_cells"] = frozen_cells;
   return j;
 }

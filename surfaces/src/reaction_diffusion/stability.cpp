@@ -109,8 +109,8 @@ Stability analyse_stability(const Reaction& r) {
   const double turing = cross * cross - 4.0 * r.diffusion_a * r.diffusion_b * det;
   if (!s.stable_without_diffusion) {
     s.failure = "the homogeneous state (" + number(a) + ", " + number(b) +
-                ") is unstable without diffusion (trace " + number(trace) + ", det " +
-                number(det) + "; Turing needs trace < 0 and det > 0)";
+                ") is unstable without diffusion (trace " + number(trace) + ", det " + number(det) +
+                "; Turing needs trace < 0 and det > 0)";
     return s;
   }
   if (cross <= 0.0 || turing <= 0.0) {
@@ -128,17 +128,22 @@ Stability analyse_stability(const Reaction& r) {
     const double rate = growth_rate(s, r, k2);
     if (rate > best) best = rate, best_k2 = k2;
   }
-  double lo = std::max(0.0, best_k2 - 4.0 * center / samples), hi = best_k2 + 4.0 * center / samples;
+  double lo = std::max(0.0, best_k2 - 4.0 * center / samples),
+         hi = best_k2 + 4.0 * center / samples;
   for (int i = 0; i < 100; ++i) {  // golden section on the unimodal peak
     const double m1 = hi - 0.618033988749895 * (hi - lo), m2 = lo + 0.618033988749895 * (hi - lo);
-    if (growth_rate(s, r, m1) < growth_rate(s, r, m2)) lo = m1; else hi = m2;
+    if (growth_rate(s, r, m1) < growth_rate(s, r, m2))
+      lo = m1;
+    else
+      hi = m2;
   }
   best_k2 = 0.5 * (lo + hi);
   s.growth_rate = growth_rate(s, r, best_k2);
   s.turing_unstable = s.growth_rate > 0.0;
   s.wavenumber = std::sqrt(best_k2);
   s.wavelength = 2.0 * std::numbers::pi / s.wavenumber;
-  if (!s.turing_unstable) s.failure = "no wavenumber grows (largest growth rate " + number(s.growth_rate) + ")";
+  if (!s.turing_unstable)
+    s.failure = "no wavenumber grows (largest growth rate " + number(s.growth_rate) + ")";
   return s;
 }
 

@@ -18,8 +18,8 @@ DiffusionOperator periodic_grid_operator(int n, double h);
 
 /// A pattern grown on a periodic grid.
 struct GridPattern {
-  int cells = 0;          ///< grid edge in cells
-  double spacing = 0.0;   ///< cell edge, pattern units
+  int cells = 0;         ///< grid edge in cells
+  double spacing = 0.0;  ///< cell edge, pattern units
   GrownPattern pattern;
 };
 

@@ -17,13 +17,13 @@ namespace texgen::surfaces::rd {
 
 /// What growing a system on a domain produced.
 struct GrownPattern {
-  std::vector<float> t;             ///< per cell, in [0, 1], finite
-  Concentrations state;             ///< final concentrations (the last stage's)
-  std::vector<std::uint8_t> frozen; ///< cascade: cells frozen at the hand-over (else empty)
-  Stability stability;              ///< linear theory of the (first) stage
-  double wavelength = 0.0;          ///< predicted λ, pattern units
-  std::vector<StepReport> stages;   ///< one per stage
-  nlohmann::json to_json() const;   ///< stability, λ and the stage reports
+  std::vector<float> t;              ///< per cell, in [0, 1], finite
+  Concentrations state;              ///< final concentrations (the last stage's)
+  std::vector<std::uint8_t> frozen;  ///< cascade: cells frozen at the hand-over (else empty)
+  Stability stability;               ///< linear theory of the (first) stage
+  double wavelength = 0.0;           ///< predicted λ, pattern units
+  std::vector<StepReport> stages;    ///< one per stage
+  nlohmann::json to_json() const;    ///< stability, λ and the stage reports
 };
 
 /// Grows `system` on the domain `op` (cells at `positions`, pattern units): the initial state,
@@ -39,5 +39,10 @@ GrownPattern grow_pattern(const System& system, const DiffusionOperator& op,
 /// linearly stable state), 2π·sqrt(Db / (F + k))·2, the length over which b decays, doubled
 /// (a spot and its gap). Throws core::Error when the system has no Turing instability.
 double predicted_wavelength(const System& system, Stability* stability = nullptr);
+
+/// The wavelength the simulation must resolve, pattern units: predicted_wavelength() of the
+/// first stage or, for a cascade, the shorter of its two stages' (the finer stage grows on the
+/// same cells).
+double resolution_wavelength(const System& system);
 
 }  // namespace texgen::surfaces::rd

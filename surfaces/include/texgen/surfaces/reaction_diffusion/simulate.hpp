@@ -44,16 +44,16 @@ struct StepControls {
 
 /// What stepping did, for the manifest.
 struct StepReport {
-  std::string scheme;      ///< "explicit" or "imex"
-  std::string why;         ///< why that scheme (limits compared, or asked)
-  double dt = 0.0;         ///< final time step, time units
+  std::string scheme;           ///< "explicit" or "imex"
+  std::string why;              ///< why that scheme (limits compared, or asked)
+  double dt = 0.0;              ///< final time step, time units
   double explicit_limit = 0.0;  ///< 2 / (max(Da, Db) · λmax), time units
   long steps = 0;
-  double time = 0.0;       ///< simulated time units
-  double residual = 0.0;   ///< max |du/dt| at the end
-  bool steady = false;     ///< residual < tolerance
-  int recoveries = 0;      ///< blow-ups caught and recovered from
-  double seconds = 0.0;    ///< wall time
+  double time = 0.0;      ///< simulated time units
+  double residual = 0.0;  ///< max |du/dt| at the end
+  bool steady = false;    ///< residual < tolerance
+  int recoveries = 0;     ///< blow-ups caught and recovered from
+  double seconds = 0.0;   ///< wall time
   nlohmann::json to_json() const;
 };
 

@@ -18,11 +18,11 @@ struct Stability {
   bool has_steady_state = false;  ///< a homogeneous state with positive concentrations
   double a = 0.0, b = 0.0;        ///< that state
   double fa = 0.0, fb = 0.0, ga = 0.0, gb = 0.0;  ///< its Jacobian ∂(f, g)/∂(a, b)
-  bool stable_without_diffusion = false;  ///< tr J < 0 and det J > 0
-  bool turing_unstable = false;  ///< some k > 0 grows: a pattern forms from noise
-  double wavenumber = 0.0;       ///< fastest-growing k, radians per pattern unit
-  double growth_rate = 0.0;      ///< its growth rate, 1 / time unit
-  double wavelength = 0.0;       ///< 2π / wavenumber, pattern units (0 when none)
+  bool stable_without_diffusion = false;          ///< tr J < 0 and det J > 0
+  bool turing_unstable = false;                   ///< some k > 0 grows: a pattern forms from noise
+  double wavenumber = 0.0;                        ///< fastest-growing k, radians per pattern unit
+  double growth_rate = 0.0;                       ///< its growth rate, 1 / time unit
+  double wavelength = 0.0;                        ///< 2π / wavenumber, pattern units (0 when none)
   /// Empty when turing_unstable; otherwise which condition fails, in words.
   std::string failure;
   nlohmann::json to_json() const;

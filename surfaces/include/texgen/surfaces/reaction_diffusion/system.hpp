@@ -29,18 +29,18 @@ enum class ReactionModel { turk, meinhardt, gray_scott };
 /// One stage's reaction and diffusion: what the time stepper integrates.
 struct Reaction {
   ReactionModel model = ReactionModel::turk;
-  double diffusion_a = 0.125;   ///< Da, pattern units² per time unit
-  double diffusion_b = 0.03125; ///< Db, pattern units² per time unit
-  double rate = 0.0125;         ///< s (Turk, Meinhardt): reaction speed, 1 / time unit
-  double beta = 12.0;           ///< Turk: mean β
-  double beta_jitter = 0.1;     ///< Turk: β is uniform in beta ± beta_jitter per cell
-  double kappa = 0.0;           ///< Meinhardt: activator saturation κ
-  double sigma = 0.0;           ///< Meinhardt: basic activator production σ
-  double nu = 2.0;              ///< Meinhardt: inhibitor decay relative to the activator's
-  double feed = 0.0367;         ///< Gray-Scott: F, 1 / time unit
-  double kill = 0.0649;         ///< Gray-Scott: k, 1 / time unit
-  double initial_a = 4.0;       ///< a everywhere at t = 0 (before the model's perturbation)
-  double initial_b = 4.0;       ///< b everywhere at t = 0
+  double diffusion_a = 0.125;    ///< Da, pattern units² per time unit
+  double diffusion_b = 0.03125;  ///< Db, pattern units² per time unit
+  double rate = 0.0125;          ///< s (Turk, Meinhardt): reaction speed, 1 / time unit
+  double beta = 12.0;            ///< Turk: mean β
+  double beta_jitter = 0.1;      ///< Turk: β is uniform in beta ± beta_jitter per cell
+  double kappa = 0.0;            ///< Meinhardt: activator saturation κ
+  double sigma = 0.0;            ///< Meinhardt: basic activator production σ
+  double nu = 2.0;               ///< Meinhardt: inhibitor decay relative to the activator's
+  double feed = 0.0367;          ///< Gray-Scott: F, 1 / time unit
+  double kill = 0.0649;          ///< Gray-Scott: k, 1 / time unit
+  double initial_a = 4.0;        ///< a everywhere at t = 0 (before the model's perturbation)
+  double initial_b = 4.0;        ///< b everywhere at t = 0
 };
 
 /// Reaction rates (f, g) at (a, b) with this cell's β (Turk; ignored by other models).
@@ -69,28 +69,28 @@ inline void react(const Reaction& r, double beta, double a, double b, double& fa
 
 /// Turk's hand-over between the stages of a cascade.
 struct Cascade {
-  Reaction second;          ///< the finer stage
+  Reaction second;            ///< the finer stage
   double freeze_level = 0.5;  ///< cells whose normalised stage-1 b exceeds this stay frozen
   double frozen_t = 0.5;      ///< ramp position (and height) of the frozen cells
 };
 
 /// A system ready to simulate: its stages, scale, look and stepping controls.
 struct System {
-  std::string name;     ///< "spots", "stripes", "gray-scott", "cascade"
-  Reaction first;       ///< the (first) stage
-  bool cascade = false; ///< when true, `handover` runs after `first`
+  std::string name;      ///< "spots", "stripes", "gray-scott", "cascade"
+  Reaction first;        ///< the (first) stage
+  bool cascade = false;  ///< when true, `handover` runs after `first`
   Cascade handover;
   /// Pattern units across one texture tile (2D) or across the mesh's largest extent.
   double domain = 120.0;
-  std::uint64_t seed = 0;       ///< perturbation seed
+  std::uint64_t seed = 0;              ///< perturbation seed
   double edges_per_wavelength = 10.0;  ///< simulation resolution, cells/edges per λ
-  double tolerance = 1e-6;      ///< steady state: max |da/dt|, |db/dt| below this × scale
-  double max_time = 100000.0;   ///< time units simulated at most per stage
-  std::string scheme = "auto";  ///< "auto", "explicit" or "imex"
-  double dt = 0.0;              ///< time step, 0 = chosen from the stability limits
+  double tolerance = 1e-6;             ///< steady state: max |da/dt|, |db/dt| below this × scale
+  double max_time = 100000.0;          ///< time units simulated at most per stage
+  std::string scheme = "auto";         ///< "auto", "explicit" or "imex"
+  double dt = 0.0;                     ///< time step, 0 = chosen from the stability limits
   /// Which species shows: "a" or "b" (default: the one with the pattern's peaks, b).
   std::string show = "b";
-  bool invert = false;           ///< t = 1 - t before the ramp and the height
+  bool invert = false;  ///< t = 1 - t before the ramp and the height
   procedural::ColorRamp color_ramp{{{0.0f, glm::vec3(0.9f)}, {1.0f, glm::vec3(0.1f)}}};
   double height_amplitude = 0.01;  ///< object units of relief per tile / per mesh extent
   nlohmann::json parameters;       ///< every effective parameter, for the manifest
