@@ -65,9 +65,13 @@ const procedural::PatternInfo* find_pattern(const std::string& name) {
   return nullptr;
 }
 
-std::string pattern_names() { return catalog_names(procedural::solid_patterns()); }
+std::string pattern_names() {
+  return catalog_names(procedural::solid_patterns());
+}
 
-std::string pattern_summary() { return catalog_summary(procedural::solid_patterns()); }
+std::string pattern_summary() {
+  return catalog_summary(procedural::solid_patterns());
+}
 
 std::string catalog_names(const std::vector<procedural::PatternInfo>& catalog) {
   std::string names;

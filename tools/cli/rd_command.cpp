@@ -65,8 +65,9 @@ surfaces::rd::System resolve_system(const RdRequest& request) {
                       "grows \"" + preset->pattern + "\", not \"" + request.system +
                           "\"; drop the system name or pick a preset of that system");
   }
-  nlohmann::json parameters = apply_overrides(
-      preset ? preset->parameters : nlohmann::json::object(), parse_assignments(request.assignments));
+  nlohmann::json parameters =
+      apply_overrides(preset ? preset->parameters : nlohmann::json::object(),
+                      parse_assignments(request.assignments));
   if (request.edges_per_wavelength > 0.0) {
     parameters["edges_per_wavelength"] = request.edges_per_wavelength;
   }
@@ -84,8 +85,8 @@ void run_grid(const RdRequest& request, const surfaces::rd::System& system,
   const auto start = std::chrono::steady_clock::now();
   surfaces::rd::GridPattern grid;
   {
-    core::Progress progress("texgen rd " + system.name + " (grow)",
-                            system.cascade ? 2000 : 1000, !global.quiet);
+    core::Progress progress("texgen rd " + system.name + " (grow)", system.cascade ? 2000 : 1000,
+                            !global.quiet);
     grid = surfaces::rd::grow_on_grid(system, global.threads, progress);
   }
   const std::unique_ptr<core::Field> field = surfaces::rd::make_grid_field(grid, system, 1.0);
@@ -117,11 +118,11 @@ void run_grid(const RdRequest& request, const surfaces::rd::System& system,
   std::cout << "grew " << system.name << " on a periodic " << grid.cells << "x" << grid.cells
             << " grid (wavelength " << grid.pattern.wavelength << " pattern units, "
             << rd["wavelength_texels"].get<double>() << " texels): " << last.steps << " "
-            << last.scheme << " steps, " << (last.steady ? "steady" : "NOT steady")
-            << " (residual " << last.residual << ")\n";
+            << last.scheme << " steps, " << (last.steady ? "steady" : "NOT steady") << " (residual "
+            << last.residual << ")\n";
   const std::filesystem::path prefix = std::filesystem::path(request.output) / name;
-  std::cout << "wrote " << prefix.string() << "_{basecolor,height,normal}.png, "
-            << prefix.string() << "_displacement.exr, " << prefix.string() << ".json ("
+  std::cout << "wrote " << prefix.string() << "_{basecolor,height,normal}.png, " << prefix.string()
+            << "_displacement.exr, " << prefix.string() << ".json ("
             << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
             << " s)\n";
 }
@@ -146,9 +147,9 @@ void run_rd(const RdRequest& request, const GlobalOptions& global) {
   if (request.mesh.empty()) {
     run_grid(request, system, global);
   } else {
-    run_rd_on_mesh(RdMeshRequest{request.mesh, request.format, request.size, request.output,
-                                 request.name},
-                   system, global);
+    run_rd_on_mesh(
+        RdMeshRequest{request.mesh, request.format, request.size, request.output, request.name},
+        system, global);
   }
 }
 
@@ -161,8 +162,7 @@ void register_rd(CLI::App& app, const GlobalOptions& global) {
   rd->add_option("system", request->system,
                  "System: spots, stripes, gray-scott or cascade; may come from --preset")
       ->type_name("SYSTEM");
-  rd->add_option("-o,--output", request->output,
-                 "Output folder (created if missing; required)")
+  rd->add_option("-o,--output", request->output, "Output folder (created if missing; required)")
       ->type_name("DIR");
   rd->add_option("--name", request->name,
                  "File name prefix (default: the system name, or the mesh's file stem)")
@@ -178,8 +178,7 @@ void register_rd(CLI::App& app, const GlobalOptions& global) {
       ->type_name("N")
       ->check(CLI::Range(1, kMaxSize))
       ->capture_default_str();
-  rd->add_flag("--tileable",
-               request->tileable,
+  rd->add_flag("--tileable", request->tileable,
                "The 2D set wraps exactly (it always does: the grid is periodic)");
   rd->add_option("--seed", request->seed, "Perturbation seed, 0..2^64-1 (default: preset or 0)")
       ->type_name("S");

@@ -20,9 +20,8 @@ void run_rd_on_mesh(const RdMeshRequest& request, const surfaces::rd::System& sy
                     const GlobalOptions& global) {
   const surfaces::MeshFormat format = surfaces::parse_mesh_format(request.format);
   surfaces::SurfaceMesh mesh = surfaces::import_mesh(request.mesh);
-  const std::string stem = !request.name.empty()
-                               ? request.name
-                               : std::filesystem::path(request.mesh).stem().string();
+  const std::string stem =
+      !request.name.empty() ? request.name : std::filesystem::path(request.mesh).stem().string();
   core::check_texture_set_name(stem);
   OutputFolder output(request.output);
   const auto start = std::chrono::steady_clock::now();
@@ -31,8 +30,8 @@ void run_rd_on_mesh(const RdMeshRequest& request, const surfaces::rd::System& sy
   surfaces::repair(mesh, options.repair);
   surfaces::rd::MeshPattern grown;
   {
-    core::Progress progress("texgen rd " + system.name + " (grow)",
-                            system.cascade ? 2000 : 1000, !global.quiet);
+    core::Progress progress("texgen rd " + system.name + " (grow)", system.cascade ? 2000 : 1000,
+                            !global.quiet);
     grown = surfaces::rd::grow_on_mesh(mesh, system, global.threads, progress);
   }
   const surfaces::ObjectFrame frame = surfaces::unit_object_frame(mesh);
@@ -64,11 +63,10 @@ void run_rd_on_mesh(const RdMeshRequest& request, const surfaces::rd::System& sy
   if (global.quiet) return;
   const surfaces::rd::StepReport& last = grown.pattern.stages.back();
   std::cout << "grew " << system.name << " on " << grown.remesh.output_vertices
-            << " simulation vertices (input " << grown.remesh.input_vertices
-            << "; wavelength " << grown.pattern.wavelength / grown.pattern_per_object
+            << " simulation vertices (input " << grown.remesh.input_vertices << "; wavelength "
+            << grown.pattern.wavelength / grown.pattern_per_object
             << " object units): " << last.steps << " " << last.scheme << " steps, "
-            << (last.steady ? "steady" : "NOT steady") << " (residual " << last.residual
-            << ")\n";
+            << (last.steady ? "steady" : "NOT steady") << " (residual " << last.residual << ")\n";
   const std::filesystem::path prefix = std::filesystem::path(request.output) / stem;
   std::cout << "wrote " << prefix.string() << surfaces::mesh_format_extension(format) << " with "
             << prefix.string() << "_{basecolor,height,normal}.png, _displacement.exr, .json ("
