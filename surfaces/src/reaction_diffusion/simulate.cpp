@@ -201,12 +201,6 @@ Concentrations initial_state(const Reaction& r, std::uint64_t seed,
   return s;
 }
 
-double residual(const Reaction& r, const DiffusionOperator& op, const std::vector<double>& beta,
-                const std::vector<std::uint8_t>& frozen, const Concentrations& s) {
-  std::vector<double> da(s.a.size()), db(s.b.size());
-  return rates(r, op, beta, frozen, s, da, db);
-}
-
 StepReport simulate(const Reaction& r, const DiffusionOperator& op, const std::vector<double>& beta,
                     const std::vector<std::uint8_t>& frozen, const StepControls& c,
                     Concentrations& s, core::Progress& progress) {

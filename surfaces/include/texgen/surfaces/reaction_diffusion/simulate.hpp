@@ -37,9 +37,9 @@ struct Concentrations {
 struct StepControls {
   std::string scheme = "auto";  ///< "auto", "explicit" or "imex"
   double dt = 0.0;              ///< 0 = the largest stable step of the scheme
-  double tolerance = 1e-6;      ///< steady state when max |du/dt| < this
-  double max_time = 1e5;        ///< time units at most
-  int threads = 0;              ///< worker threads, 0 = all cores (results do not depend on it)
+  double tolerance = 1e-6;  ///< steady state when the last step changed every value by < this × dt
+  double max_time = 1e5;    ///< time units at most
+  int threads = 0;          ///< worker threads, 0 = all cores (results do not depend on it)
 };
 
 /// What stepping did, for the manifest.
@@ -76,10 +76,5 @@ double unit_hash(std::uint64_t seed, std::uint64_t index);
 StepReport simulate(const Reaction& reaction, const DiffusionOperator& op,
                     const std::vector<double>& beta, const std::vector<std::uint8_t>& frozen,
                     const StepControls& controls, Concentrations& state, core::Progress& progress);
-
-/// max |du/dt| over the unfrozen cells of `state`.
-double residual(const Reaction& reaction, const DiffusionOperator& op,
-                const std::vector<double>& beta, const std::vector<std::uint8_t>& frozen,
-                const Concentrations& state);
 
 }  // namespace texgen::surfaces::rd
