@@ -18,6 +18,7 @@ include(cmake/Warnings.cmake)
 add_subdirectory(core)
 add_subdirectory(procedural)
 add_subdirectory(surfaces)
+add_subdirectory(synthesis)
 add_subdirectory(tools)
 
 if(TEXGEN_BUILD_TESTS)
