@@ -24,5 +24,6 @@ void register_bench(CLI::App& app, const GlobalOptions& global);
 void register_mesh(CLI::App& app, const GlobalOptions& global);
 void register_preview(CLI::App& app, const GlobalOptions& global);
 void register_rd(CLI::App& app, const GlobalOptions& global);
+void register_synth(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace texgen::cli

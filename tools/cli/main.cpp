@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
   register_solid(app, global);
   register_mesh(app, global);
   register_rd(app, global);
+  register_synth(app, global);
   register_preview(app, global);
   register_bench(app, global);
 

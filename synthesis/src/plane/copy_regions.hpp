@@ -1,0 +1,20 @@
+#pragma once
+// Verbatim regions of a nearest-neighbour field: 4-connected runs of output positions whose
+// nearest exemplar neighbourhoods sit at one constant offset (the exemplar copied as is).
+
+#include <vector>
+
+#include "exemplar_stack.hpp"
+#include "level_grid.hpp"
+
+namespace texgen::synthesis::plane {
+
+struct CopyRegions {
+  std::vector<int> region;  ///< region id of every position
+  std::vector<int> size;    ///< positions in each region
+};
+
+/// Regions of grid.nearest (periodic: runs continue across the edges).
+CopyRegions copy_regions(const StackLevel& level, const LevelGrid& grid);
+
+}  // namespace texgen::synthesis::plane

@@ -1,0 +1,51 @@
+#pragma once
+// The exemplar as a Gaussian stack (Lefebvre & Hoppe 2005): every level keeps the full
+// resolution, level l is blurred to the detail a 2^l-coarser output can show, and its
+// neighbourhoods sample the exemplar 2^l texels apart. Coordinates stay in exemplar texels.
+
+#include <cstddef>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "texgen/synthesis/exemplar/exemplar.hpp"
+
+namespace texgen::synthesis::plane {
+
+inline constexpr int kFeatureChannels = 3;
+
+/// One stack level and its neighbourhood vectors.
+struct StackLevel {
+  int spacing = 1;                        ///< exemplar texels between neighbourhood samples (2^l)
+  int width = 0, height = 0;              ///< exemplar size
+  int radius = 3;                         ///< neighbourhood half-width in samples
+  int margin = 3;                         ///< radius * spacing: first valid centre
+  int valid_width = 0, valid_height = 0;  ///< valid centres per row / column
+  int dim = 0;                            ///< floats per neighbourhood vector
+  std::vector<float> color;               ///< width * height * 3, this level's blurred exemplar
+  std::vector<float> neighbourhoods;      ///< valid centres * dim, row-major by centre
+  /// Mean squared distance of a neighbourhood vector to the mean vector: the scale of
+  /// match errors at this level.
+  float spread = 0.0f;
+
+  std::size_t centre_count() const {
+    return static_cast<std::size_t>(valid_width) * static_cast<std::size_t>(valid_height);
+  }
+  /// Exemplar texel of centre index i.
+  glm::ivec2 centre(int i) const { return {margin + i % valid_width, margin + i / valid_width}; }
+  /// Centre index of an exemplar texel, clamped into the valid range.
+  int index(glm::ivec2 texel) const;
+  const float* texel_color(glm::ivec2 texel) const {
+    return &color[(static_cast<std::size_t>(texel.y) * width + texel.x) * kFeatureChannels];
+  }
+  const float* vector(int i) const { return &neighbourhoods[static_cast<std::size_t>(i) * dim]; }
+};
+
+/// Builds level `level` (0 = finest) for neighbourhoods of edge 2 * radius + 1.
+StackLevel build_stack_level(const Exemplar& exemplar, int level, int radius);
+
+/// Most levels whose neighbourhood still spans at most about half the exemplar's shorter
+/// side (and at least one).
+int max_stack_levels(const Exemplar& exemplar, int radius);
+
+}  // namespace texgen::synthesis::plane

@@ -1,0 +1,27 @@
+#pragma once
+// One search pass: for every output position, the exemplar neighbourhood nearest to the
+// mosaic's neighbourhood there, among coherent, propagated and random candidates.
+
+#include <cstdint>
+
+#include "exemplar_stack.hpp"
+#include "level_grid.hpp"
+
+namespace texgen::synthesis::plane {
+
+struct SearchControls {
+  std::uint64_t seed = 1;
+  std::uint64_t stream = 0;        ///< distinct per level and pass
+  double occurrence_weight = 1.0;  ///< 0 = no penalty
+  int random_samples = 1;          ///< uniform random candidates per position
+  /// Verbatim regions larger than this many positions make joining or keeping them cost
+  /// more, in proportion to how far past it they are; 0 = no limit.
+  double max_copy_area = 0.0;
+  double copy_weight = 1.0;  ///< scale of that cost, in neighbourhood spreads
+};
+
+/// Reads grid.coord and grid.nearest, writes grid.nearest and grid.cost. Deterministic at
+/// any thread count (every position reads the previous pass only).
+void search_pass(const StackLevel& level, LevelGrid& grid, const SearchControls& controls);
+
+}  // namespace texgen::synthesis::plane

@@ -1,0 +1,14 @@
+#pragma once
+// The vote: every output texel takes, among the coordinates proposed by the nearest
+// neighbourhoods that cover it, the one whose colour is closest to their weighted mean
+// (a discrete solve of the texture-optimisation energy, Han et al. 2006).
+
+#include "exemplar_stack.hpp"
+#include "level_grid.hpp"
+
+namespace texgen::synthesis::plane {
+
+/// Rewrites grid.coord from grid.nearest. Deterministic at any thread count.
+void vote_pass(const StackLevel& level, LevelGrid& grid);
+
+}  // namespace texgen::synthesis::plane

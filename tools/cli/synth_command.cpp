@@ -1,0 +1,201 @@
+// `texgen synth EXEMPLAR`: example-based synthesis of a tileable texture set from a sample
+// image (and its optional height and normal maps), written through the set writer.
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <OpenImageIO/imagebufalgo.h>
+#include <tbb/task_arena.h>
+
+#include "global_options.hpp"
+#include "output_folder.hpp"
+#include "parameter_overrides.hpp"
+#include "texgen/core/error.hpp"
+#include "texgen/core/progress.hpp"
+#include "texgen/core/staged_files.hpp"
+#include "texgen/core/text_file.hpp"
+#include "texgen/core/texture_set.hpp"
+#include "texgen/core/tile_domain.hpp"
+#include "texgen/synthesis/exemplar/exemplar.hpp"
+#include "texgen/synthesis/plane/settings.hpp"
+#include "texgen/synthesis/plane/synthesize.hpp"
+#include "texgen/synthesis/quality/quality_report.hpp"
+#include "texgen/synthesis/transfer/synthesized_maps.hpp"
+
+namespace texgen::cli {
+namespace {
+
+struct SynthRequest {
+  std::string exemplar;
+  std::string height;
+  std::string normal;
+  int size = 256;
+  bool tileable = false;
+  std::string seed;
+  std::vector<std::string> assignments;
+  std::string output;
+  std::string name;
+};
+
+/// Largest output edge measured whole; larger outputs are measured on a centred crop (the
+/// exact nearest-neighbour search grows with the output's area).
+constexpr int kQualityCrop = 512;
+
+/// The quality report of the synthesised colour, with what it was measured on.
+nlohmann::json measure_output_quality(const synthesis::Exemplar& exemplar,
+                                      const OIIO::ImageBuf& color, const GlobalOptions& global) {
+  OIIO::ImageBuf measured = color;
+  const int w = color.spec().width, h = color.spec().height;
+  std::string region = "whole output";
+  if (w > kQualityCrop || h > kQualityCrop) {
+    const int cw = std::min(w, kQualityCrop), ch = std::min(h, kQualityCrop);
+    OIIO::ROI roi((w - cw) / 2, (w - cw) / 2 + cw, (h - ch) / 2, (h - ch) / 2 + ch, 0, 1, 0, 3);
+    measured = OIIO::ImageBufAlgo::cut(color, roi);
+    region = "centred " + std::to_string(cw) + "x" + std::to_string(ch) + " crop";
+  }
+  synthesis::QualityReport report;
+  tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
+  arena.execute([&] { report = synthesis::measure_quality(exemplar.color, measured); });
+  nlohmann::json out = report;
+  out["measured_on"] = region;
+  return out;
+}
+
+void run_synth(const SynthRequest& request, const GlobalOptions& global) {
+  if (request.exemplar.empty()) {
+    throw core::Error("texgen synth", "no exemplar given; name a sample image (PNG, JPEG, EXR)");
+  }
+  if (request.output.empty()) throw core::Error("texgen synth", "no output folder; give -o DIR");
+  const auto start = std::chrono::steady_clock::now();
+  synthesis::ExemplarFiles files{request.exemplar, {}, {}};
+  if (!request.height.empty()) files.height = request.height;
+  if (!request.normal.empty()) files.normal = request.normal;
+  const synthesis::Exemplar exemplar = synthesis::load_exemplar(files);
+
+  synthesis::SynthesisSettings settings =
+      synthesis::apply_settings({}, parse_assignments(request.assignments));
+  settings.plane.width = settings.plane.height = request.size;
+  settings.plane.seed = parse_seed(request.seed, 1);
+  synthesis::check_plane_options(exemplar, settings.plane);
+  const std::string name = request.name.empty() ? exemplar.name : request.name;
+  core::check_texture_set_name(name);
+  OutputFolder output(request.output);
+
+  tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
+  synthesis::PlaneSynthesis synthesis;
+  {
+    core::Progress progress(
+        "texgen synth " + exemplar.name,
+        static_cast<std::size_t>(synthesis::plane_passes(exemplar, settings.plane)), !global.quiet);
+    arena.execute(
+        [&] { synthesis = synthesis::synthesize_plane(exemplar, settings.plane, progress); });
+  }
+  for (const std::string& warning : synthesis.report.warnings) {
+    std::cerr << "texgen synth: warning: " << warning << "\n";
+  }
+  synthesis::SynthesizedMaps maps = synthesis::transfer_maps(exemplar, synthesis.map);
+  const nlohmann::json quality = measure_output_quality(exemplar, maps.color, global);
+  const std::string height_source = maps.height_source;
+  nlohmann::json parameters = synthesis::settings_json(settings);
+  parameters["exemplar"] = request.exemplar;
+  if (!request.height.empty()) parameters["height_exemplar"] = request.height;
+  if (!request.normal.empty()) parameters["normal_exemplar"] = request.normal;
+  parameters["seed"] = settings.plane.seed;
+  synthesis::MapPlacement placement;
+  placement.texel_size = 1.0 / request.size;
+  placement.relief = settings.relief;
+  const std::unique_ptr<core::Field> field =
+      synthesis::make_synthesized_field(std::move(maps), placement, parameters);
+
+  core::TileDomain domain;
+  domain.size = request.size;
+  core::TextureSet set;
+  {
+    core::Progress progress("texgen synth (bake)", static_cast<std::size_t>(request.size),
+                            !global.quiet);
+    set = core::bake_tile(*field, domain, global.threads, progress);
+  }
+  set.name = name;
+  nlohmann::json& manifest = set.manifest;
+  manifest["version"] = TEXGEN_VERSION;
+  manifest["seed"] = settings.plane.seed;
+  manifest["tileable"] = true;
+  manifest["tile_period"] = 1.0;
+  manifest["command_line"] = global.command_line;
+  nlohmann::json synth;
+  synth["exemplar_size"] = {exemplar.width(), exemplar.height_px()};
+  synth["height_source"] = height_source;
+  synth["normal_source"] = exemplar.has_normal() ? "normal map" : "height";
+  synth["run"] = synthesis.report;
+  synth["quality"] = quality;
+  manifest["synthesis"] = synth;
+  arena.execute([&] {
+    core::StagedFiles staged(request.output);
+    core::stage_texture_set(set, staged);
+    const std::string report_file = name + "_quality.json";
+    core::detail::write_text_file(quality.dump(2) + "\n", staged.stage(report_file),
+                                  staged.final_path(report_file));
+    staged.commit();
+  });
+  output.keep();
+  if (global.quiet) return;
+  std::cout << "quality: coherence " << quality["coherence"].get<double>() << ", copy_frac_16 "
+            << quality["copy_frac_16"].get<double>() << ", completeness "
+            << quality["completeness"].get<double>() << " (see " << name << "_quality.json)\n";
+  const std::filesystem::path prefix = std::filesystem::path(request.output) / name;
+  std::cout << "synthesised " << request.size << "x" << request.size << " from " << exemplar.name
+            << " (" << exemplar.width() << "x" << exemplar.height_px() << ", "
+            << synthesis.report.levels << " levels, " << synthesis.report.seconds << " s)\n"
+            << "wrote " << prefix.string() << "_{basecolor,height,normal}.png, " << prefix.string()
+            << "_displacement.exr, " << prefix.string() << ".json ("
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+            << " s)\n";
+}
+
+}  // namespace
+
+void register_synth(CLI::App& app, const GlobalOptions& global) {
+  auto request = std::make_shared<SynthRequest>();
+  CLI::App* synth = app.add_subcommand(
+      "synth", "Example-based synthesis: as much of a sample texture as you need, tileable");
+  synth->add_option("exemplar", request->exemplar, "Sample image (PNG, JPEG, EXR ...)")
+      ->type_name("EXEMPLAR");
+  synth
+      ->add_option("--height", request->height,
+                   "Height map of the sample (same size); without it height comes from the "
+                   "synthesised luminance and the manifest says so")
+      ->type_name("H.png");
+  synth
+      ->add_option("--normal", request->normal,
+                   "Tangent-space normal map of the sample (same size, OpenGL +Y up)")
+      ->type_name("N.png");
+  synth->add_option("-o,--output", request->output, "Output folder (created if missing; required)")
+      ->type_name("DIR");
+  synth->add_option("--name", request->name, "File name prefix (default: the exemplar's stem)")
+      ->type_name("NAME");
+  synth->add_option("--size", request->size, "Output edge in texels, 8..16384")
+      ->type_name("N")
+      ->check(CLI::Range(8, 16384))
+      ->capture_default_str();
+  synth->add_flag("--tileable", request->tileable,
+                  "The set wraps exactly (it always does: synthesis runs on a torus)");
+  synth->add_option("--seed", request->seed, "Seed, 0..2^64-1 (default 1)")->type_name("S");
+  synth->add_option("--set", request->assignments, "Override a setting, key=value; repeatable")
+      ->type_name("KEY=VALUE")
+      ->allow_extra_args(false);
+  synth->footer([] {
+    return "\nSettings (--set key=value):\n" + synthesis::describe_settings() +
+           "\nThe result is an exemplar-coordinate map, so colour, height and normal maps are "
+           "transferred\nthrough the same map. The same seed gives the same bytes at any "
+           "thread count.\n\nQuality report (<name>_quality.json and the manifest; 7x7 patches, "
+           "as texmetrics):\n" +
+           synthesis::describe_quality_figures();
+  });
+  synth->callback([request, &global] { run_synth(*request, global); });
+}
+
+}  // namespace texgen::cli
