@@ -5,6 +5,7 @@
 #include "bench_mesh_command.hpp"
 #include "bench_noise_command.hpp"
 #include "bench_render_command.hpp"
+#include "bench_synth_command.hpp"
 #include "global_options.hpp"
 
 namespace texgen::cli {
@@ -15,6 +16,7 @@ void register_bench(CLI::App& app, const GlobalOptions& global) {
   register_bench_noise(*bench, global);
   register_bench_mesh(*bench, global);
   register_bench_render(*bench, global);
+  register_bench_synth(*bench, global);
 }
 
 }  // namespace texgen::cli
