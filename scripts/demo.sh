@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job on its built-in defaults, into ./out: a marble texture set and its preview on
 # a sphere, then the built-in torus textured with marble (UV atlas, baked maps, OBJ + MTL)
-# and its preview, then Turk's reaction-diffusion spots (a tileable set) and their preview.
+# and its preview, then Turk's reaction-diffusion spots (a tileable set) and their preview,
+# then a texture synthesised from a sample image (a tileable set with its quality report).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/build.sh" release texgen  # only what the demo runs; scripts/test.sh builds the rest
@@ -12,3 +13,11 @@ texgen="$root/build/release/tools/texgen"
 "$texgen" preview out --name torus --mesh out/torus.obj -o out/torus_preview.png
 "$texgen" rd spots -o out
 "$texgen" preview out --name spots --mesh sphere -o out/spots_preview.png
+sample="$root/../shared/data/exemplars/pebbles.png"
+if [[ ! -f "$sample" ]]; then  # no shared data: a sample cut from the marble written above
+  sample=out/sample.png
+  oiiotool out/marble_basecolor.png --cut 96x96+300+300 -o "$sample"
+fi
+name="$(basename "${sample%.*}")"
+"$texgen" synth "$sample" -o out
+"$texgen" preview out --name "$name" --mesh sphere -o "out/${name}_preview.png"
