@@ -69,23 +69,30 @@ StackLevel build_stack_level(const Exemplar& exemplar, int level, int radius) {
   out.valid_width = out.width - 2 * out.margin;
   out.valid_height = out.height - 2 * out.margin;
   const int edge = 2 * radius + 1;
-  out.dim = edge * edge * kFeatureChannels;
+  out.row_stride = (edge * kFeatureChannels + 3) / 4 * 4;
+  out.dim = edge * out.row_stride;
+  out.centres.resize(out.centre_count());
+  for (std::size_t i = 0; i < out.centres.size(); ++i)
+    out.centres[i] = {out.margin + static_cast<int>(i) % out.valid_width,
+                      out.margin + static_cast<int>(i) / out.valid_width};
 
   std::vector<float> pixels(static_cast<std::size_t>(out.width) * out.height * kFeatureChannels);
   exemplar.color.get_pixels(exemplar.color.roi(), OIIO::TypeDesc::FLOAT, pixels.data());
   out.color = blur(pixels, out.width, out.height, level == 0 ? 0.0 : 0.5 * out.spacing);
 
-  out.neighbourhoods.resize(out.centre_count() * static_cast<std::size_t>(out.dim));
+  out.neighbourhoods.assign(out.centre_count() * static_cast<std::size_t>(out.dim), 0.0f);
   for (int i = 0; i < static_cast<int>(out.centre_count()); ++i) {
     const glm::ivec2 c = out.centre(i);
-    float* v = &out.neighbourhoods[static_cast<std::size_t>(i) * out.dim];
-    for (int dy = -radius; dy <= radius; ++dy)
+    float* vector = &out.neighbourhoods[static_cast<std::size_t>(i) * out.dim];
+    for (int dy = -radius; dy <= radius; ++dy) {
+      float* v = vector + (dy + radius) * out.row_stride;
       for (int dx = -radius; dx <= radius; ++dx) {
         const glm::ivec2 t{std::clamp(c.x + dx * out.spacing, 0, out.width - 1),
                            std::clamp(c.y + dy * out.spacing, 0, out.height - 1)};
         const float* rgb = out.texel_color(t);
         for (int k = 0; k < kFeatureChannels; ++k) *v++ = rgb[k];
       }
+    }
   }
   std::vector<double> mean(static_cast<std::size_t>(out.dim), 0.0);
   const std::size_t n = out.centre_count();

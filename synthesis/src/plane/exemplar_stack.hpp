@@ -21,9 +21,10 @@ struct StackLevel {
   int radius = 3;                         ///< neighbourhood half-width in samples
   int margin = 3;                         ///< radius * spacing: first valid centre
   int valid_width = 0, valid_height = 0;  ///< valid centres per row / column
-  int dim = 0;                            ///< floats per neighbourhood vector
-  std::vector<float> color;               ///< width * height * 3, this level's blurred exemplar
-  std::vector<float> neighbourhoods;      ///< valid centres * dim, row-major by centre
+  int row_stride = 0;  ///< floats per neighbourhood row: edge * 3 rounded up to 4 (zero padded)
+  int dim = 0;         ///< floats per neighbourhood vector: edge * row_stride
+  std::vector<float> color;           ///< width * height * 3, this level's blurred exemplar
+  std::vector<float> neighbourhoods;  ///< valid centres * dim, row-major by centre
   /// Mean squared distance of a neighbourhood vector to the mean vector: the scale of
   /// match errors at this level.
   float spread = 0.0f;
@@ -32,7 +33,8 @@ struct StackLevel {
     return static_cast<std::size_t>(valid_width) * static_cast<std::size_t>(valid_height);
   }
   /// Exemplar texel of centre index i.
-  glm::ivec2 centre(int i) const { return {margin + i % valid_width, margin + i / valid_width}; }
+  glm::ivec2 centre(int i) const { return centres[static_cast<std::size_t>(i)]; }
+  std::vector<glm::ivec2> centres;  ///< exemplar texel of every centre index
   /// Centre index of an exemplar texel, clamped into the valid range.
   int index(glm::ivec2 texel) const;
   const float* texel_color(glm::ivec2 texel) const {

@@ -1,6 +1,7 @@
 #include "search.hpp"
 
 #include "copy_regions.hpp"
+#include "quality/float4.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,14 +13,17 @@
 namespace texgen::synthesis::plane {
 namespace {
 
-/// Squared distance, stopping once it reaches `bound` (checked per neighbourhood row).
-float distance(const float* a, const float* b, int dim, int row, float bound) {
+/// Squared distance, stopping once it reaches `bound` (checked per neighbourhood row; rows
+/// are padded to whole Float4s with zeros in both vectors).
+float distance(const float* a, const float* b, int rows, int row_stride, float bound) {
   float sum = 0.0f;
-  for (int start = 0; start < dim; start += row) {
-    for (int j = start; j < start + row; ++j) {
-      const float d = a[j] - b[j];
-      sum += d * d;
+  for (int r = 0; r < rows; ++r, a += row_stride, b += row_stride) {
+    detail::Float4 acc{0.0f, 0.0f, 0.0f, 0.0f};
+    for (int j = 0; j < row_stride; j += 4) {
+      const detail::Float4 d = detail::load4(a + j) - detail::load4(b + j);
+      acc += d * d;
     }
+    sum += detail::horizontal_sum(acc);
     if (sum >= bound) return sum;
   }
   return sum;
@@ -35,7 +39,7 @@ std::vector<float> usage(const StackLevel& level, const LevelGrid& grid) {
 }  // namespace
 
 void search_pass(const StackLevel& level, LevelGrid& grid, const SearchControls& controls) {
-  const int r = level.radius, edge = 2 * r + 1, row = edge * kFeatureChannels;
+  const int r = level.radius, edge = 2 * r + 1;
   const std::vector<float> count = usage(level, grid);
   const float expected = static_cast<float>(grid.size()) / static_cast<float>(level.centre_count());
   // A neighbourhood used twice as often as the average costs a tenth of the exemplar's
@@ -59,15 +63,16 @@ void search_pass(const StackLevel& level, LevelGrid& grid, const SearchControls&
 
   tbb::parallel_for(
       tbb::blocked_range<int>(0, grid.height), [&](const tbb::blocked_range<int>& rows) {
-        std::vector<float> query(static_cast<std::size_t>(level.dim));
+        std::vector<float> query(static_cast<std::size_t>(level.dim), 0.0f);
         for (int y = rows.begin(); y < rows.end(); ++y) {
           for (int x = 0; x < grid.width; ++x) {
-            float* v = query.data();
-            for (int dy = -r; dy <= r; ++dy)
+            for (int dy = -r; dy <= r; ++dy) {
+              float* v = query.data() + (dy + r) * level.row_stride;
               for (int dx = -r; dx <= r; ++dx) {
                 const float* rgb = level.texel_color(grid.coord[grid.at(x + dx, y + dy)]);
                 for (int k = 0; k < kFeatureChannels; ++k) *v++ = rgb[k];
               }
+            }
             const std::size_t q = grid.at(x, y);
             int best = -1;
             float best_total = std::numeric_limits<float>::max(), best_cost = best_total;
@@ -88,12 +93,16 @@ void search_pass(const StackLevel& level, LevelGrid& grid, const SearchControls&
               const float over = static_cast<float>(largest) / copy_area - 1.0f;
               return over > 0.0f ? copy_scale * over : 0.0f;
             };
+            int tried[24];
+            int tried_count = 0;
             const auto consider = [&](int i) {
-              if (i == best) return;
+              for (int t = 0; t < tried_count; ++t)
+                if (tried[t] == i) return;
+              if (tried_count < 24) tried[tried_count++] = i;
               const float extra = penalty(i) + region_cost(i);
               if (extra >= best_total) return;
-              const float d =
-                  distance(query.data(), level.vector(i), level.dim, row, best_total - extra);
+              const float d = distance(query.data(), level.vector(i), edge, level.row_stride,
+                                       best_total - extra);
               if (d + extra < best_total) {
                 best_total = d + extra;
                 best_cost = d;
