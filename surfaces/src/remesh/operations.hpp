@@ -13,10 +13,12 @@ namespace texgen::surfaces::remesh_detail {
 /// left. Returns the number of splits.
 std::size_t split_long_edges(TriMesh& mesh, double high);
 
-/// Collapses edges shorter than `low` into one endpoint when OpenMesh allows it, the moving
-/// vertex is not on the boundary, no edge longer than `high` appears and no face normal
-/// turns by more than 90 degrees. Returns the number of collapses.
-std::size_t collapse_short_edges(TriMesh& mesh, double low, double high);
+/// Collapses edges shorter than `low` into one endpoint when OpenMesh allows it, no edge
+/// longer than `high` appears and no face normal turns by more than 90 degrees. A boundary
+/// vertex moves only along a boundary edge, and only when it lies within
+/// `boundary_tolerance` of the chord that replaces its two boundary edges (0: never).
+/// Returns the number of collapses.
+std::size_t collapse_short_edges(TriMesh& mesh, double low, double high, double boundary_tolerance);
 
 /// Flips interior edges where that brings the four vertices' valences closer to 6 (4 on
 /// the boundary) and the two new faces keep the orientation. Returns the number of flips.

@@ -45,6 +45,10 @@ void check_arguments(double target_edge, const RemeshOptions& options) {
         kWhat, "iterations " + std::to_string(options.iterations) + " out of range [1, 100]");
   }
   if (options.max_vertices < 1) throw core::Error(kWhat, "max_vertices must be >= 1");
+  if (!(options.boundary_tolerance >= 0.0 && options.boundary_tolerance <= 1.0)) {
+    throw core::Error(
+        kWhat, "boundary_tolerance " + number(options.boundary_tolerance) + " out of range [0, 1]");
+  }
 }
 
 /// A compact copy of `mesh` without deleted elements or isolated vertices.
@@ -128,7 +132,7 @@ RemeshResult remesh_to_edge_length(const TriMesh& mesh, double target_edge,
   const double high = 4.0 / 3.0 * h;
   for (int round = 0; round < options.iterations; ++round) {
     remesh_detail::split_long_edges(work, high);
-    remesh_detail::collapse_short_edges(work, low, high);
+    remesh_detail::collapse_short_edges(work, low, high, options.boundary_tolerance * h);
     work.garbage_collection();
     remesh_detail::equalize_valences(work);
     remesh_detail::relax_and_project(work, original);

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
@@ -139,6 +140,66 @@ TEST(Remesh, SquareKeepsItsBoundary) {
     EXPECT_LE(std::abs(border), 1e-12) << p.x << ' ' << p.y;
   }
   EXPECT_GE(on_border, 4u * 15u);  // 4 sides of length 1 split to at most 4/3 h
+}
+
+/// The unit disk as a polar grid: `rings` rings of `segments` vertices around the centre, so
+/// its boundary circle is sampled far finer than a coarse target.
+TriMesh polar_disk(int rings, int segments) {
+  TriMesh mesh;
+  std::vector<TriMesh::VertexHandle> v{mesh.add_vertex(TriMesh::Point(0.0, 0.0, 0.0))};
+  for (int r = 1; r <= rings; ++r) {
+    for (int s = 0; s < segments; ++s) {
+      const double angle = 2.0 * M_PI * s / segments, radius = static_cast<double>(r) / rings;
+      v.push_back(
+          mesh.add_vertex(TriMesh::Point(radius * std::cos(angle), radius * std::sin(angle), 0.0)));
+    }
+  }
+  auto at = [&](int r, int s) { return v[r == 0 ? 0 : 1 + (r - 1) * segments + s % segments]; };
+  for (int s = 0; s < segments; ++s) mesh.add_face(at(0, 0), at(1, s), at(1, s + 1));
+  for (int r = 1; r < rings; ++r) {
+    for (int s = 0; s < segments; ++s) {
+      mesh.add_face(at(r, s), at(r + 1, s), at(r + 1, s + 1));
+      mesh.add_face(at(r, s), at(r + 1, s + 1), at(r, s + 1));
+    }
+  }
+  return mesh;
+}
+
+TEST(Remesh, AFinelySampledBoundaryIsCoarsenedAlongItself) {
+  const TriMesh disk = polar_disk(10, 400);  // boundary edges of 0.016, target 0.1
+  const double h = 0.1;
+  const RemeshResult r = remesh_to_edge_length(disk, h);
+  std::size_t boundary = 0, boundary_edges = 0, near_h = 0;
+  for (const auto vh : r.mesh.vertices()) {
+    if (!r.mesh.is_boundary(vh)) continue;
+    ++boundary;
+    // A boundary vertex stays on the input's boundary polygon (radius 1 at its vertices,
+    // cos(π/400) between them).
+    EXPECT_NEAR(glm::length(position(r.mesh, vh)), 1.0, 1e-4);
+  }
+  for (const auto eh : r.mesh.edges()) {
+    if (!r.mesh.is_boundary(eh)) continue;
+    const double length = r.mesh.calc_edge_length(eh);
+    ++boundary_edges;
+    near_h += length >= 0.5 * h && length <= 1.5 * h ? 1 : 0;
+    // A leftover short edge is one whose merge would exceed 4/3 h on either side.
+    EXPECT_GE(length, 0.25 * h);
+  }
+  // 2π / h ≈ 63 edges of about h, not the input's 400 of h / 6.
+  EXPECT_GE(boundary, 45u);
+  EXPECT_LE(boundary, 80u);
+  EXPECT_GE(near_h, 0.9 * static_cast<double>(boundary_edges));
+  EXPECT_EQ(testing::openmesh_boundary_loops(r.mesh), 1u);
+  // With boundary_tolerance 0 the boundary keeps every input vertex.
+  RemeshOptions keep;
+  keep.boundary_tolerance = 0.0;
+  std::size_t kept = 0;
+  const RemeshResult k = remesh_to_edge_length(disk, h, keep);
+  for (const auto vh : k.mesh.vertices()) kept += k.mesh.is_boundary(vh) ? 1 : 0;
+  EXPECT_EQ(kept, 400u);
+  RemeshOptions bad;
+  bad.boundary_tolerance = 2.0;
+  EXPECT_THROW(remesh_to_edge_length(disk, h, bad), core::Error);
 }
 
 TEST(Remesh, RefusesBadTargets) {

@@ -29,6 +29,14 @@ struct RemeshOptions {
   /// metric, boundary vertices locked) to about the estimated vertex count, which saves
   /// most of the collapsing. Default on.
   bool decimate_fine_input = true;
+  /// Boundaries are coarsened too: a boundary vertex may collapse along a boundary edge
+  /// shorter than 4/5 h onto its neighbour when it lies within boundary_tolerance · h of the
+  /// chord that replaces its two boundary edges (so the boundary moves by at most that).
+  /// 0 = boundary vertices never collapse (a finely sampled boundary, a scan's hole, stays
+  /// as fine as it came: short edges and thin triangles there, and a simulation's explicit
+  /// step limit with them). Default 0.5 (features of the boundary below half an edge are not
+  /// resolved at that edge length anyway); range [0, 1].
+  double boundary_tolerance = 0.5;
 };
 
 /// What remesh_to_edge_length() made; for manifests.
@@ -68,9 +76,10 @@ double estimated_remesh_vertices(const TriMesh& mesh, double target_edge);
 /// face normal flips, flips edges toward valence 6 (4 on the boundary), and moves every
 /// interior vertex toward the area-weighted centroid of its one-ring in its tangent plane,
 /// then onto the closest point of the original surface.
-/// Boundaries keep their shape: boundary edges are only split (their new vertices lie on
-/// the input's boundary), boundary vertices never move or collapse; there is no feature
-/// detection (sharp creases are kept only as far as projection keeps them).
+/// Boundaries keep their shape: boundary vertices never move off the input's boundary (new
+/// ones split boundary edges at their midpoints; one collapses only along the boundary,
+/// onto a neighbour, within options.boundary_tolerance · h of the chord left behind); there
+/// is no feature detection (sharp creases are kept only as far as projection keeps them).
 /// Deterministic for any thread count. Throws core::Error (subject "remesh") for a target
 /// that is not finite and positive, options out of range, a mesh without faces or area,
 /// or a target needing more than options.max_vertices vertices.
