@@ -113,6 +113,7 @@ DiffusionOperator periodic_grid_operator(int n, double h) {
   op.stiffness.setFromTriplets(entries.begin(), entries.end());  // n < 3 sums duplicates
   op.mass = Eigen::VectorXd::Constant(cells, h * h);
   op.max_eigenvalue = 8.0 / (h * h);
+  op.periodic_grid = {n, h};
   return op;
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
@@ -104,6 +105,33 @@ class MeshField final : public core::Field {
 
 }  // namespace
 
+DiffusionOperator mesh_diffusion_operator(const TriMesh& simulation, double pattern_per_object,
+                                          LaplacianReport* report) {
+  const CotanLaplacian laplacian = build_cotan_laplacian(simulation);
+  if (report != nullptr) *report = laplacian.report;
+  // Pattern units: the cotan weights are scale-free; areas scale by k², eigenvalues by 1/k².
+  const double k2 = pattern_per_object * pattern_per_object;
+  DiffusionOperator op;
+  op.stiffness = laplacian.stiffness;
+  op.mass = laplacian.mass * k2;
+  for (Eigen::Index i = 0; i < op.mass.size(); ++i) {
+    if (!(op.mass[i] > 0.0)) op.mass[i] = 1.0;  // an empty row: the vertex does not diffuse
+  }
+  op.max_eigenvalue = estimate_max_eigenvalue(laplacian) / k2;
+  return op;
+}
+
+std::vector<Eigen::Vector3d> pattern_positions(const TriMesh& simulation,
+                                               double pattern_per_object) {
+  std::vector<Eigen::Vector3d> positions(simulation.n_vertices());
+  for (const auto v : simulation.vertices()) {
+    const auto& p = simulation.point(v);
+    positions[static_cast<std::size_t>(v.idx())] =
+        Eigen::Vector3d(p[0], p[1], p[2]) * pattern_per_object;
+  }
+  return positions;
+}
+
 MeshPattern grow_on_mesh(const SurfaceMesh& mesh, const System& system, int threads,
                          core::Progress& progress) {
   if (mesh.mesh.n_faces() == 0) {
@@ -125,25 +153,43 @@ MeshPattern grow_on_mesh(const SurfaceMesh& mesh, const System& system, int thre
   RemeshResult remeshed = remesh_to_edge_length(mesh.mesh, out.target_edge);
   out.simulation = std::move(remeshed.mesh);
   out.remesh = remeshed.report;
-  const CotanLaplacian laplacian = build_cotan_laplacian(out.simulation);
-  out.laplacian = laplacian.report;
-  // Pattern units: the cotan weights are scale-free; areas scale by k², eigenvalues by 1/k².
-  const double k2 = out.pattern_per_object * out.pattern_per_object;
-  DiffusionOperator op;
-  op.stiffness = laplacian.stiffness;
-  op.mass = laplacian.mass * k2;
-  for (Eigen::Index i = 0; i < op.mass.size(); ++i) {
-    if (!(op.mass[i] > 0.0)) op.mass[i] = 1.0;  // an empty row: the vertex does not diffuse
-  }
-  op.max_eigenvalue = estimate_max_eigenvalue(laplacian) / k2;
-  std::vector<Eigen::Vector3d> positions(out.simulation.n_vertices());
-  for (const auto v : out.simulation.vertices()) {
-    const auto& p = out.simulation.point(v);
-    positions[static_cast<std::size_t>(v.idx())] =
-        Eigen::Vector3d(p[0], p[1], p[2]) * out.pattern_per_object;
-  }
+  const DiffusionOperator op =
+      mesh_diffusion_operator(out.simulation, out.pattern_per_object, &out.laplacian);
+  const std::vector<Eigen::Vector3d> positions =
+      pattern_positions(out.simulation, out.pattern_per_object);
   out.pattern = grow_pattern(system, op, positions, threads, progress);
   return out;
+}
+
+int count_mesh_regions(const MeshPattern& grown, float level) {
+  const TriMesh& mesh = grown.simulation;
+  const auto& t = grown.pattern.t;
+  std::vector<int> parent(mesh.n_vertices());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[static_cast<std::size_t>(x)] != x) {
+      x = parent[static_cast<std::size_t>(x)] =
+          parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+    }
+    return x;
+  };
+  for (const auto e : mesh.edges()) {
+    const auto h = mesh.halfedge_handle(e, 0);
+    const int u = mesh.from_vertex_handle(h).idx(), v = mesh.to_vertex_handle(h).idx();
+    if (t[static_cast<std::size_t>(u)] > level && t[static_cast<std::size_t>(v)] > level) {
+      parent[static_cast<std::size_t>(find(u))] = find(v);
+    }
+  }
+  int regions = 0;
+  for (std::size_t v = 0; v < parent.size(); ++v) {
+    regions += (t[v] > level && find(static_cast<int>(v)) == static_cast<int>(v)) ? 1 : 0;
+  }
+  return regions;
+}
+
+double predicted_spot_count(const MeshPattern& grown) {
+  const double k = grown.pattern_per_object;
+  return surface_area(grown.simulation) * k * k / hexagonal_spot_area(grown.pattern.wavelength);
 }
 
 std::unique_ptr<core::Field> make_mesh_field(const MeshPattern& grown, const System& system,

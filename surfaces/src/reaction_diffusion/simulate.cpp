@@ -15,6 +15,7 @@
 #include <Eigen/SparseCholesky>
 
 #include "texgen/core/error.hpp"
+#include "texgen/surfaces/reaction_diffusion/explicit_stepper.hpp"
 #include "texgen/surfaces/reaction_diffusion/stability.hpp"
 
 namespace texgen::surfaces::rd {
@@ -30,11 +31,11 @@ std::string number(double v) {
 }
 
 /// Lower bounds keep the concentrations physical (Turk clamps b at 0; Meinhardt divides by b).
-double floor_a(const Reaction&) {
-  return 0.0;
+double floor_a(const Reaction& r) {
+  return concentration_floor(r, false);
 }
 double floor_b(const Reaction& r) {
-  return r.model == ReactionModel::meinhardt ? 1e-6 : 0.0;
+  return concentration_floor(r, true);
 }
 
 /// A bound on the reaction Jacobian's spectral radius where the pattern lives.
@@ -59,37 +60,25 @@ double reaction_stiffness(const Reaction& r) {
   return std::max(bound, 1e-12);
 }
 
-/// du/dt of every cell into (da, db); returns max |du/dt| over unfrozen cells.
-double rates(const Reaction& r, const DiffusionOperator& op, const std::vector<double>& beta,
+/// The reaction rates of every cell into (da, db) (IMEX: diffusion is implicit); returns
+/// max |rate| over unfrozen cells, +inf when one is not finite.
+double rates(const Reaction& r, const std::vector<double>& beta,
              const std::vector<std::uint8_t>& frozen, const Concentrations& s,
-             std::vector<double>& da, std::vector<double>& db, bool with_diffusion = true) {
-  const auto n = static_cast<std::size_t>(op.mass.size());
-  const int* outer = op.stiffness.outerIndexPtr();
-  const int* inner = op.stiffness.innerIndexPtr();
-  const double* value = op.stiffness.valuePtr();
+             std::vector<double>& da, std::vector<double>& db) {
   return tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, n, 1024), 0.0,
+      tbb::blocked_range<std::size_t>(0, s.a.size(), 1024), 0.0,
       [&](const tbb::blocked_range<std::size_t>& range, double worst) {
         for (std::size_t i = range.begin(); i < range.end(); ++i) {
-          double la = 0.0, lb = 0.0;
-          if (with_diffusion) {
-            for (int k = outer[i]; k < outer[i + 1]; ++k) {
-              la += value[k] * s.a[inner[k]];
-              lb += value[k] * s.b[inner[k]];
-            }
-            const double inverse_mass = 1.0 / op.mass[static_cast<Eigen::Index>(i)];
-            la *= inverse_mass;
-            lb *= inverse_mass;
-          }
-          double f, g;
-          react(r, beta[i], s.a[i], s.b[i], f, g);
-          da[i] = f + r.diffusion_a * la;
-          db[i] = g + r.diffusion_b * lb;
-          // A concentration held at its floor does not move down: that is not change.
-          if (s.a[i] <= floor_a(r) && da[i] < 0.0) da[i] = 0.0;
-          if (s.b[i] <= floor_b(r) && db[i] < 0.0) db[i] = 0.0;
+          react(r, beta[i], s.a[i], s.b[i], da[i], db[i]);
+          // The rates stay as they are: a cell at its floor whose reaction pulls it down is
+          // held there by the clamp after the implicit solve, against what diffusion brings
+          // in (zeroing the rate instead would let diffusion fill it, step after step). For
+          // `worst` such a rate is no change.
           if (frozen.empty() || frozen[i] == 0) {
-            worst = std::max({worst, std::abs(da[i]), std::abs(db[i])});
+            const bool held_a = s.a[i] <= floor_a(r) && da[i] < 0.0;
+            const bool held_b = s.b[i] <= floor_b(r) && db[i] < 0.0;
+            worst =
+                std::max({worst, held_a ? 0.0 : std::abs(da[i]), held_b ? 0.0 : std::abs(db[i])});
           }
           if (!std::isfinite(da[i]) || !std::isfinite(db[i])) worst = HUGE_VAL;
         }
@@ -241,11 +230,18 @@ StepReport simulate(const Reaction& r, const DiffusionOperator& op, const std::v
   arena.execute([&] {
     std::vector<double> da(n), db(n);
     std::unique_ptr<ImplicitDiffusion> solve_a, solve_b;
+    std::unique_ptr<ExplicitStepper> stepper;
     auto factorise = [&] {
       solve_a = std::make_unique<ImplicitDiffusion>(op, frozen, r.diffusion_a, dt);
       solve_b = std::make_unique<ImplicitDiffusion>(op, frozen, r.diffusion_b, dt);
     };
-    if (implicit) factorise();
+    if (implicit) {
+      factorise();
+    } else {
+      stepper = std::make_unique<ExplicitStepper>(r, op, beta, frozen);
+      stepper->load(s);
+      report.kernel = stepper->kernel();
+    }
     Concentrations checkpoint = s;
     double checkpoint_time = 0.0;
     long checkpoint_steps = 0;
@@ -255,30 +251,29 @@ StepReport simulate(const Reaction& r, const DiffusionOperator& op, const std::v
     while (report.time < c.max_time) {
       double worst = 0.0;
       Concentrations before;
-      for (long k = 0; k < check_every && report.time < c.max_time; ++k) {
-        if (k == check_every - 1 || report.time + dt >= c.max_time) before = s;
-        if (implicit) {
-          worst = rates(r, op, beta, frozen, s, da, db, false);
+      if (stepper) {
+        long count = 0;
+        double time = report.time;
+        for (; count < check_every && time < c.max_time; ++count) time += dt;
+        stepper->advance(dt, count);
+        report.time = time;
+        report.steps += count;
+      } else {
+        for (long k = 0; k < check_every && report.time < c.max_time; ++k) {
+          if (k == check_every - 1 || report.time + dt >= c.max_time) before = s;
+          worst = rates(r, beta, frozen, s, da, db);
           solve_a->solve(s.a, da, dt);
           solve_b->solve(s.b, db, dt);
           for (std::size_t i = 0; i < n; ++i) {
             s.a[i] = std::max(s.a[i], fa);
             s.b[i] = std::max(s.b[i], fb);
           }
-        } else {
-          worst = rates(r, op, beta, frozen, s, da, db);
-          tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096), [&](const auto& range) {
-            for (std::size_t i = range.begin(); i < range.end(); ++i) {
-              if (is_frozen(frozen, i)) continue;
-              s.a[i] = std::max(s.a[i] + dt * da[i], fa);
-              s.b[i] = std::max(s.b[i] + dt * db[i], fb);
-            }
-          });
+          report.time += dt;
+          ++report.steps;
         }
-        report.time += dt;
-        ++report.steps;
       }
-      if (!healthy(s) || !std::isfinite(worst)) {
+      const bool ok = stepper ? stepper->healthy(kRunaway) : healthy(s) && std::isfinite(worst);
+      if (!ok) {
         // Blow-up: back to the last good state with a smaller step, implicit after two.
         if (++report.recoveries > 8) {
           throw core::Error("reaction-diffusion simulation",
@@ -292,17 +287,27 @@ StepReport simulate(const Reaction& r, const DiffusionOperator& op, const std::v
         if (!implicit && report.recoveries >= 2) implicit = true;
         report.why += "; blow-up at t = " + number(report.time) + " caught, dt halved to " +
                       number(dt) + (implicit ? " (imex)" : "");
-        if (implicit) factorise();
+        if (implicit) {
+          stepper.reset();
+          factorise();
+        } else {
+          stepper->load(s);
+        }
         continue;
       }
       // The residual is the last step's change per time unit: a concentration held at its
       // floor (Turk's b at 0) does not count as changing, whatever its rate says.
-      report.residual = 0.0;
-      for (std::size_t i = 0; i < n && !before.a.empty(); ++i) {
-        report.residual = std::max({report.residual, std::abs(s.a[i] - before.a[i]) / dt,
-                                    std::abs(s.b[i] - before.b[i]) / dt});
+      if (stepper) {
+        report.residual = stepper->last_change() / dt;
+        stepper->store(checkpoint);
+      } else {
+        report.residual = 0.0;
+        for (std::size_t i = 0; i < n && !before.a.empty(); ++i) {
+          report.residual = std::max({report.residual, std::abs(s.a[i] - before.a[i]) / dt,
+                                      std::abs(s.b[i] - before.b[i]) / dt});
+        }
+        checkpoint = s;
       }
-      checkpoint = s;
       checkpoint_time = report.time;
       checkpoint_steps = report.steps;
       const auto done = static_cast<std::size_t>(1000.0 * report.time / c.max_time);
@@ -312,6 +317,7 @@ StepReport simulate(const Reaction& r, const DiffusionOperator& op, const std::v
         break;
       }
     }
+    if (stepper) s = checkpoint;
     if (progress_done < 1000) progress.advance(1000 - progress_done);
   });
   report.scheme = implicit ? "imex" : "explicit";
@@ -323,6 +329,7 @@ StepReport simulate(const Reaction& r, const DiffusionOperator& op, const std::v
 nlohmann::json StepReport::to_json() const {
   return {{"scheme", scheme},
           {"why", why},
+          {"kernel", kernel},
           {"dt", dt},
           {"explicit_limit", explicit_limit},
           {"steps", steps},

@@ -7,6 +7,7 @@
 /// (closest point on the simulation mesh, interpolated).
 
 #include <memory>
+#include <vector>
 
 #include "texgen/core/field.hpp"
 #include "texgen/surfaces/laplacian/laplacian.hpp"
@@ -29,12 +30,32 @@ struct MeshPattern {
   nlohmann::json to_json() const;
 };
 
+/// The diffusion operator of a simulation mesh in pattern units (its coordinates times
+/// `pattern_per_object`): the intrinsic-Delaunay cotan stiffness (scale-free), the
+/// mixed-Voronoi mass times pattern_per_object² (a vertex without area gets mass 1 and an
+/// empty row: it does not diffuse), λmax estimated by power iteration. `report` (may be null)
+/// receives the Laplacian's report.
+DiffusionOperator mesh_diffusion_operator(const TriMesh& simulation, double pattern_per_object,
+                                          LaplacianReport* report = nullptr);
+
+/// The simulation mesh's vertex positions in pattern units, by vertex index.
+std::vector<Eigen::Vector3d> pattern_positions(const TriMesh& simulation,
+                                               double pattern_per_object);
+
 /// Grows `system` on `mesh`, whose largest bounding-box extent spans `system.domain` pattern
 /// units. Throws core::Error when the mesh is too small to hold one wavelength (its area is
 /// below one spot's, 1.155·λ²), when the simulation mesh would need too many vertices, or
 /// when growth fails (see grow_pattern).
 MeshPattern grow_on_mesh(const SurfaceMesh& mesh, const System& system, int threads,
                          core::Progress& progress);
+
+/// Number of connected regions (through the simulation mesh's edges) of vertices whose t is
+/// above `level`: the spot count of a spot pattern.
+int count_mesh_regions(const MeshPattern& grown, float level);
+
+/// The spot count linear theory predicts for a pattern: the simulation mesh's area over one
+/// hexagonal spot's, 1.1547·λ² (both in pattern units).
+double predicted_spot_count(const MeshPattern& grown);
 
 /// The field of a mesh pattern on any surface near the simulation mesh (the original one):
 /// each sample's closest point on the simulation mesh, t interpolated there; colour from the

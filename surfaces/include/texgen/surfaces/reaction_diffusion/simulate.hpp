@@ -18,6 +18,14 @@
 
 namespace texgen::surfaces::rd {
 
+/// The structure of an operator that is the 5-point Laplacian of a periodic square grid, as
+/// periodic_grid_operator() (grid.hpp) builds it: simulate() then steps it with a dedicated
+/// stencil kernel instead of the sparse product. cells = 0: no such structure.
+struct PeriodicGridShape {
+  int cells = 0;         ///< n: cells per side (the operator has n² cells, index j·n + i)
+  double spacing = 0.0;  ///< h: cell edge, pattern units
+};
+
 /// ∇²u ≈ M⁻¹ L u on a domain of n cells (grid cells or mesh vertices).
 struct DiffusionOperator {
   /// L: symmetric, rows sum to 0, off-diagonals ≥ 0 where the discretisation allows.
@@ -26,6 +34,9 @@ struct DiffusionOperator {
   Eigen::VectorXd mass;
   /// An upper estimate of the largest eigenvalue of -M⁻¹L (1 / pattern units²).
   double max_eigenvalue = 0.0;
+  /// Set only when stiffness and mass are exactly the periodic 5-point grid operator of this
+  /// shape (the fast kernels trust it); default: none.
+  PeriodicGridShape periodic_grid;
 };
 
 /// State of a simulation: one concentration pair per cell.
@@ -44,8 +55,11 @@ struct StepControls {
 
 /// What stepping did, for the manifest.
 struct StepReport {
-  std::string scheme;           ///< "explicit" or "imex"
-  std::string why;              ///< why that scheme (limits compared, or asked)
+  std::string scheme;  ///< "explicit" or "imex"
+  std::string why;     ///< why that scheme (limits compared, or asked)
+  /// How explicit steps were computed: "grid-stencil", "mesh-ell" or "csr" (see
+  /// ExplicitStepper); empty for IMEX.
+  std::string kernel;
   double dt = 0.0;              ///< final time step, time units
   double explicit_limit = 0.0;  ///< 2 / (max(Da, Db) · λmax), time units
   long steps = 0;
