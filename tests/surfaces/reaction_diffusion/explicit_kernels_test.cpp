@@ -1,6 +1,7 @@
 // The fast explicit kernels against the generic CSR one: the periodic grid stencil agrees to
-// rounding, the mesh's sliced ELL in reverse Cuthill-McKee order exactly; each gives the same
-// bytes on 1 and 2 threads, and simulate() picks them by itself.
+// rounding (its arithmetic is rearranged: fused multiply-adds), whether it sweeps several
+// steps per tile or not; the mesh's sliced ELL in reverse Cuthill-McKee order agrees exactly;
+// each gives the same bytes on 1 and 2 threads, and simulate() picks them by itself.
 
 #include <gtest/gtest.h>
 
@@ -98,7 +99,9 @@ class RdExplicitKernels : public ::testing::TestWithParam<ReactionModel> {};
 
 TEST_P(RdExplicitKernels, GridStencilAgreesWithCsrToRounding) {
   const Reaction r = reaction_of(GetParam());
-  for (const int n : {3, 13, 40}) {  // 13 and 40: a SIMD tail on every target
+  // 3 and 13: plain steps only (too small to sweep); 13, 40 and 200: a SIMD tail on every
+  // target; 200: several tiles each way, the last ones partial.
+  for (const int n : {3, 13, 40, 200}) {
     const DiffusionOperator op = periodic_grid_operator(n, 0.9);
     std::vector<double> beta;
     const Concentrations start = varied_state(r, op.mass.size(), beta);
@@ -110,17 +113,26 @@ TEST_P(RdExplicitKernels, GridStencilAgreesWithCsrToRounding) {
     EXPECT_EQ(name, "grid-stencil");
     EXPECT_LT(relative_difference(grid, csr), 1e-13) << "n = " << n;
     EXPECT_GT(relative_difference(grid, start), 1e-3);  // it did step
-    // Interior cells are summed in the CSR order: after one step they agree exactly.
-    const Concentrations grid1 = run(StepKernel::grid_stencil, r, op, beta, {}, start, dt, 1, 1);
-    const Concentrations csr1 = run(StepKernel::csr, r, op, beta, {}, start, dt, 1, 1);
-    for (int j = 1; j + 1 < n; ++j) {
-      for (int i = 1; i + 1 < n; ++i) {
-        const std::size_t c = static_cast<std::size_t>(j) * n + i;
-        ASSERT_EQ(grid1.a[c], csr1.a[c]) << i << ", " << j;
-        ASSERT_EQ(grid1.b[c], csr1.b[c]) << i << ", " << j;
-      }
-    }
   }
+}
+
+TEST_P(RdExplicitKernels, GridSweepsGiveTheBitsOfSingleSteps) {
+  const Reaction r = reaction_of(GetParam());
+  const DiffusionOperator op = periodic_grid_operator(200, 0.9);
+  std::vector<double> beta;
+  const Concentrations start = varied_state(r, op.mass.size(), beta);
+  const double dt = stable_dt(r, op);
+  Concentrations swept, single;
+  ExplicitStepper a(r, op, beta, {}, StepKernel::grid_stencil);
+  a.load(start);
+  a.advance(dt, 23);  // sweeps of 4 steps, one of 2, then a plain step
+  a.store(swept);
+  ExplicitStepper b(r, op, beta, {}, StepKernel::grid_stencil);
+  b.load(start);
+  for (int s = 0; s < 23; ++s) b.advance(dt, 1);
+  b.store(single);
+  EXPECT_TRUE(same_bytes(swept, single));
+  EXPECT_EQ(a.last_change(), b.last_change());
 }
 
 TEST_P(RdExplicitKernels, MeshEllAgreesWithCsrExactly) {
