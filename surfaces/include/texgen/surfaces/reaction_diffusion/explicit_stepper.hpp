@@ -2,17 +2,19 @@
 /// \file
 /// Explicit (forward Euler) steps of a two-species reaction with diffusion, reaction and
 /// diffusion fused in one pass per step, with the fastest kernel the operator allows:
-/// - "grid-stencil": a periodic 5-point stencil, SIMD (Highway, dispatched at run time), when
-///   the operator says it is a periodic grid (DiffusionOperator::periodic_grid);
+/// - "grid-stencil": a periodic 5-point stencil in SIMD (Highway, dispatched at run time),
+///   when the operator says it is a periodic grid (DiffusionOperator::periodic_grid), 4 steps
+///   per sweep of each 64 × 128-cell tile (temporal blocking);
 /// - "mesh-ell": a sliced fixed-width (ELL) copy of the stiffness in a locality-preserving
-///   (reverse Cuthill-McKee) cell order, the concentrations interleaved per cell;
+///   (reverse Cuthill-McKee) cell order, the concentrations interleaved per cell, the
+///   reaction and update in SIMD;
 /// - "csr": the sparse product of the stiffness as given (any operator).
 ///
 /// Every kernel computes each cell from the previous step alone, so results do not depend on
-/// the thread count (the same bytes). "mesh-ell" sums each row in the stiffness' own order
-/// and gives the same numbers as "csr"; "grid-stencil" sums the 4 neighbours in one order for
-/// every cell (the CSR order of the interior cells), so cells on the grid's edges agree with
-/// "csr" to rounding. The step, per cell i, with r = M⁻¹ L u and (f, g) the reaction:
+/// the thread count (the same bytes), nor on the SIMD target. "mesh-ell" sums each row in the
+/// stiffness' own order and gives the same numbers as "csr"; "grid-stencil" rearranges the
+/// arithmetic (fused multiply-adds) and agrees with "csr" to rounding. The step, per cell i,
+/// with r = M⁻¹ L u and (f, g) the reaction:
 ///   a ← max(a + dt·(f + Da·r_a), floor_a),  b ← max(b + dt·(g + Db·r_b), floor_b),
 /// floors 0 (Meinhardt's b: 1e-6); frozen cells keep their values. NaN stays NaN.
 

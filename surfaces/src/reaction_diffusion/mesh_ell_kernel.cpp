@@ -1,0 +1,159 @@
+// The sliced-ELL explicit step for every Highway target, and its runtime dispatch. A row's
+// sum runs over (a, b) pairs (one 16-byte load per neighbour, a GCC vector extension); the
+// slice's reaction and update run in vectors of the target, in update_cell()'s order with
+// each product and sum its own rounded operation: the same bits as the scalar CSR kernel.
+
+#include "reaction_diffusion/rd_targets.h"  // must precede hwy includes
+
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "reaction_diffusion/mesh_ell_kernel.cpp"
+#include "hwy/foreach_target.h"  // IWYU pragma: keep
+#include "hwy/highway.h"
+
+#include "reaction_diffusion/mesh_ell_kernel.hpp"
+
+#ifndef TEXGEN_RD_PAIR_DEFINED
+#define TEXGEN_RD_PAIR_DEFINED
+namespace texgen::surfaces::rd::detail {
+/// (a, b) of one cell: two doubles in one 16-byte register.
+typedef double Pair __attribute__((vector_size(16)));
+}  // namespace texgen::surfaces::rd::detail
+#endif
+
+HWY_BEFORE_NAMESPACE();
+namespace texgen::surfaces::rd::detail::HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+/// at_least() lane by lane: x86's max returns its second operand unless the first is
+/// greater, which is x < floor ? floor : x exactly; elsewhere that select.
+template <class V>
+HWY_INLINE V AtLeast(V x, V floor) {
+#if HWY_TARGET == HWY_SSE4 || HWY_TARGET == HWY_AVX2 || HWY_TARGET == HWY_AVX3
+  return hn::Max(floor, x);
+#else
+  return hn::IfThenElse(hn::Lt(x, floor), floor, x);
+#endif
+}
+
+/// Σ value[k]·u[column[k]] over a row's entries, k in order; W fixed (unrolled) or 0.
+template <int W>
+HWY_INLINE Pair RowSum(const int* HWY_RESTRICT column, const double* HWY_RESTRICT value,
+                       const Pair* HWY_RESTRICT u, int width) {
+  Pair sum = {0.0, 0.0};
+  if constexpr (W > 0) {
+#pragma GCC unroll 16
+    for (int k = 0; k < W; ++k) sum = sum + value[k] * u[column[k]];
+  } else {
+    for (int k = 0; k < width; ++k) sum = sum + value[k] * u[column[k]];
+  }
+  return sum;
+}
+
+template <ReactionModel M, int W>
+HWY_INLINE void Slice(const EllMatrix& m, const EllStep& s, std::size_t slice) {
+  using D = hn::CappedTag<double, kEllSlice>;
+  using V = hn::Vec<D>;
+  const D d;
+  const std::size_t lanes = hn::Lanes(d);
+  const int width = m.width[slice];
+  const int* column = m.column + m.slice_start[slice];
+  const double* value = m.value + m.slice_start[slice];
+  const auto* from = reinterpret_cast<const Pair*>(s.from);
+  HWY_ALIGN double sums[2 * kEllSlice];
+  for (std::size_t r = 0; r < kEllSlice; ++r, column += width, value += width) {
+    const Pair l = RowSum<W>(column, value, from, width);
+    sums[2 * r] = l[0];
+    sums[2 * r + 1] = l[1];
+  }
+  const CellConstants& c = s.cell;
+  const V rate = hn::Set(d, c.rate), dt = hn::Set(d, s.dt);
+  const V da = hn::Set(d, c.da), db = hn::Set(d, c.db);
+  for (std::size_t r0 = 0; r0 < kEllSlice; r0 += lanes) {
+    const std::size_t row = slice * kEllSlice + r0;
+    V la, lb, a, b;
+    hn::LoadInterleaved2(d, sums + 2 * r0, la, lb);
+    hn::LoadInterleaved2(d, s.from + 2 * row, a, b);
+    const V inverse_mass = hn::LoadU(d, s.inverse_mass + row);
+    la = hn::Mul(la, inverse_mass);
+    lb = hn::Mul(lb, inverse_mass);
+    V f, g;
+    if constexpr (M == ReactionModel::turk) {
+      const V ab = hn::Mul(a, b);
+      f = hn::Mul(rate, hn::Sub(hn::Set(d, 16.0), ab));
+      g = hn::Mul(rate, hn::Sub(hn::Sub(ab, b), hn::LoadU(d, s.beta + row)));
+    } else if constexpr (M == ReactionModel::gray_scott) {
+      const V ab2 = hn::Mul(hn::Mul(a, b), b);
+      f = hn::Add(hn::Neg(ab2), hn::Mul(hn::Set(d, c.feed), hn::Sub(hn::Set(d, 1.0), a)));
+      g = hn::Sub(ab2, hn::Mul(hn::Set(d, c.feed_kill), b));
+    } else {
+      const V a2 = hn::Mul(a, a);
+      const V q =
+          hn::Div(a2, hn::Mul(hn::Add(hn::Set(d, 1.0), hn::Mul(hn::Set(d, c.kappa), a2)), b));
+      f = hn::Mul(rate, hn::Add(hn::Sub(q, a), hn::Set(d, c.sigma)));
+      g = hn::Mul(hn::Set(d, c.rate_nu), hn::Sub(a2, b));
+    }
+    const V next_a =
+        AtLeast(hn::Add(a, hn::Mul(dt, hn::Add(f, hn::Mul(da, la)))), hn::Set(d, c.floor_a));
+    const V next_b =
+        AtLeast(hn::Add(b, hn::Mul(dt, hn::Add(g, hn::Mul(db, lb)))), hn::Set(d, c.floor_b));
+    hn::StoreInterleaved2(next_a, next_b, d, s.to + 2 * row);
+  }
+}
+
+template <ReactionModel M>
+void Slices(const EllMatrix& m, const EllStep& s, std::size_t first, std::size_t last) {
+  for (std::size_t slice = first; slice < last; ++slice) {
+    switch (m.width[slice]) {
+      case 4:
+        Slice<M, 4>(m, s, slice);
+        break;
+      case 5:
+        Slice<M, 5>(m, s, slice);
+        break;
+      case 6:
+        Slice<M, 6>(m, s, slice);
+        break;
+      case 7:
+        Slice<M, 7>(m, s, slice);
+        break;
+      case 8:
+        Slice<M, 8>(m, s, slice);
+        break;
+      case 9:
+        Slice<M, 9>(m, s, slice);
+        break;
+      case 10:
+        Slice<M, 10>(m, s, slice);
+        break;
+      default:
+        Slice<M, 0>(m, s, slice);
+        break;
+    }
+  }
+}
+
+void EllSlices(const EllMatrix& m, const EllStep& s, std::size_t first, std::size_t last) {
+  switch (s.model) {
+    case ReactionModel::turk:
+      return Slices<ReactionModel::turk>(m, s, first, last);
+    case ReactionModel::meinhardt:
+      return Slices<ReactionModel::meinhardt>(m, s, first, last);
+    case ReactionModel::gray_scott:
+      return Slices<ReactionModel::gray_scott>(m, s, first, last);
+  }
+}
+
+}  // namespace texgen::surfaces::rd::detail::HWY_NAMESPACE
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace texgen::surfaces::rd::detail {
+
+HWY_EXPORT(EllSlices);
+
+void ell_slices(const EllMatrix& matrix, const EllStep& step, std::size_t first, std::size_t last) {
+  HWY_DYNAMIC_DISPATCH(EllSlices)(matrix, step, first, last);
+}
+
+}  // namespace texgen::surfaces::rd::detail
+#endif  // HWY_ONCE
