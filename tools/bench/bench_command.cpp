@@ -4,6 +4,7 @@
 
 #include "bench_mesh_command.hpp"
 #include "bench_noise_command.hpp"
+#include "bench_rd_command.hpp"
 #include "bench_render_command.hpp"
 #include "global_options.hpp"
 
@@ -15,6 +16,7 @@ void register_bench(CLI::App& app, const GlobalOptions& global) {
   register_bench_noise(*bench, global);
   register_bench_mesh(*bench, global);
   register_bench_render(*bench, global);
+  register_bench_rd(*bench, global);
 }
 
 }  // namespace texgen::cli
