@@ -35,36 +35,41 @@ HWY_INLINE V AtLeast(V x, V floor) {
 #endif
 }
 
-/// Σ value[k]·u[column[k]] over a row's entries, k in order; W fixed (unrolled) or 0.
+/// The sums Σ value[k]·(a, b)[column[k]] of a slice's rows, each over its entries in order,
+/// as pairs into `sums` (a₀, b₀, a₁, b₁, ...). column[k] is the offset of the cell's a in
+/// the state (2 × its index: scaled addressing, no shift per entry). W fixed (unrolled) or
+/// 0 (= the slice's width).
 template <int W>
-HWY_INLINE Pair RowSum(const int* HWY_RESTRICT column, const double* HWY_RESTRICT value,
-                       const Pair* HWY_RESTRICT u, int width) {
-  Pair sum = {0.0, 0.0};
-  if constexpr (W > 0) {
+HWY_INLINE void SliceSums(const EllMatrix& m, const EllStep& s, std::size_t slice,
+                          double* HWY_RESTRICT sums) {
+  const int width = m.width[slice];
+  const int* column = m.column + m.slice_start[slice];
+  const double* value = m.value + m.slice_start[slice];
+  auto* out = reinterpret_cast<Pair*>(sums);
+  const std::size_t w = static_cast<std::size_t>(width);
+  for (std::size_t r = 0; r < kEllSlice; r += 4, column += 4 * w, value += 4 * w) {
+    // Four rows' chains of additions interleaved: they overlap in the pipeline.
+    auto at = [&](int offset) { return *reinterpret_cast<const Pair*>(s.from + offset); };
+    Pair s0 = {0.0, 0.0}, s1 = s0, s2 = s0, s3 = s0;
+    const int entries = W > 0 ? W : width;
 #pragma GCC unroll 16
-    for (int k = 0; k < W; ++k) sum = sum + value[k] * u[column[k]];
-  } else {
-    for (int k = 0; k < width; ++k) sum = sum + value[k] * u[column[k]];
+    for (int k = 0; k < entries; ++k) {
+      s0 = s0 + value[k] * at(column[k]);
+      s1 = s1 + value[w + k] * at(column[w + k]);
+      s2 = s2 + value[2 * w + k] * at(column[2 * w + k]);
+      s3 = s3 + value[3 * w + k] * at(column[3 * w + k]);
+    }
+    out[r] = s0, out[r + 1] = s1, out[r + 2] = s2, out[r + 3] = s3;
   }
-  return sum;
 }
 
-template <ReactionModel M, int W>
-HWY_INLINE void Slice(const EllMatrix& m, const EllStep& s, std::size_t slice) {
+/// The reaction and update of a slice's rows from their sums.
+template <ReactionModel M>
+HWY_INLINE void SliceUpdate(const EllStep& s, std::size_t slice, const double* HWY_RESTRICT sums) {
   using D = hn::CappedTag<double, kEllSlice>;
   using V = hn::Vec<D>;
   const D d;
   const std::size_t lanes = hn::Lanes(d);
-  const int width = m.width[slice];
-  const int* column = m.column + m.slice_start[slice];
-  const double* value = m.value + m.slice_start[slice];
-  const auto* from = reinterpret_cast<const Pair*>(s.from);
-  HWY_ALIGN double sums[2 * kEllSlice];
-  for (std::size_t r = 0; r < kEllSlice; ++r, column += width, value += width) {
-    const Pair l = RowSum<W>(column, value, from, width);
-    sums[2 * r] = l[0];
-    sums[2 * r + 1] = l[1];
-  }
   const CellConstants& c = s.cell;
   const V rate = hn::Set(d, c.rate), dt = hn::Set(d, s.dt);
   const V da = hn::Set(d, c.da), db = hn::Set(d, c.db);
@@ -102,33 +107,41 @@ HWY_INLINE void Slice(const EllMatrix& m, const EllStep& s, std::size_t slice) {
 
 template <ReactionModel M>
 void Slices(const EllMatrix& m, const EllStep& s, std::size_t first, std::size_t last) {
-  for (std::size_t slice = first; slice < last; ++slice) {
-    switch (m.width[slice]) {
-      case 4:
-        Slice<M, 4>(m, s, slice);
-        break;
-      case 5:
-        Slice<M, 5>(m, s, slice);
-        break;
-      case 6:
-        Slice<M, 6>(m, s, slice);
-        break;
-      case 7:
-        Slice<M, 7>(m, s, slice);
-        break;
-      case 8:
-        Slice<M, 8>(m, s, slice);
-        break;
-      case 9:
-        Slice<M, 9>(m, s, slice);
-        break;
-      case 10:
-        Slice<M, 10>(m, s, slice);
-        break;
-      default:
-        Slice<M, 0>(m, s, slice);
-        break;
+  // Software-pipelined: a slice is updated after the next one's sums, so the sums' 16-byte
+  // stores have reached the cache before the wider loads read them back (a load spanning
+  // several stores still in flight would wait for them).
+  HWY_ALIGN double sums[2][2 * kEllSlice];
+  for (std::size_t slice = first; slice <= last; ++slice) {
+    if (slice < last) {
+      double* out = sums[slice & 1];
+      switch (m.width[slice]) {
+        case 4:
+          SliceSums<4>(m, s, slice, out);
+          break;
+        case 5:
+          SliceSums<5>(m, s, slice, out);
+          break;
+        case 6:
+          SliceSums<6>(m, s, slice, out);
+          break;
+        case 7:
+          SliceSums<7>(m, s, slice, out);
+          break;
+        case 8:
+          SliceSums<8>(m, s, slice, out);
+          break;
+        case 9:
+          SliceSums<9>(m, s, slice, out);
+          break;
+        case 10:
+          SliceSums<10>(m, s, slice, out);
+          break;
+        default:
+          SliceSums<0>(m, s, slice, out);
+          break;
+      }
     }
+    if (slice > first) SliceUpdate<M>(s, slice - 1, sums[(slice - 1) & 1]);
   }
 }
 

@@ -15,7 +15,8 @@ constexpr std::size_t kEllSlice = 8;
 
 /// A stiffness in sliced ELL form: slice s holds rows [s·kEllSlice, (s+1)·kEllSlice), each
 /// with width[s] entries, row r's at slice_start[s] + r·width[s] (row-major within the
-/// slice). Padding: value 0, column = a real cell.
+/// slice); an entry's column is the offset of its cell's a in the interleaved state
+/// (2 × the cell's index). Padding: value 0, column = a real cell's.
 struct EllMatrix {
   const std::size_t* slice_start = nullptr;
   const int* width = nullptr;

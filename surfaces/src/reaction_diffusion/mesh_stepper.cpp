@@ -20,7 +20,7 @@ namespace {
 struct SlicedEll {
   std::vector<std::size_t> slice_start;  ///< first entry of each slice (+ the end)
   std::vector<int> width;                ///< entries per row in each slice
-  std::vector<int> column;               ///< new cell index; padding = the row itself
+  std::vector<int> column;               ///< 2 × new cell index; padding = the row's own
   std::vector<double> value;             ///< padding = 0
   EllMatrix view() const { return {slice_start.data(), width.data(), column.data(), value.data()}; }
 };
@@ -52,12 +52,12 @@ SlicedEll build_ell(const Eigen::SparseMatrix<double, Eigen::RowMajor>& m,
       if (row < n) {
         for (int e = m.outerIndexPtr()[order[row]]; e < m.outerIndexPtr()[order[row] + 1];
              ++e, ++k) {
-          ell.column[base + k] = rank[static_cast<std::size_t>(m.innerIndexPtr()[e])];
+          ell.column[base + k] = 2 * rank[static_cast<std::size_t>(m.innerIndexPtr()[e])];
           ell.value[base + k] = m.valuePtr()[e];
         }
       }
       // Padding (and the rows past n in the last slice) reads the row's own cell, times 0.
-      for (; k < w; ++k) ell.column[base + k] = static_cast<int>(std::min(row, n - 1));
+      for (; k < w; ++k) ell.column[base + k] = 2 * static_cast<int>(std::min(row, n - 1));
     }
   }
   return ell;
