@@ -21,9 +21,12 @@ struct ChartSetup {
 };
 
 ChartSetup chart_setup(bool quick) {
-  if (quick) return {4.0, 2500.0, {4.0, 8.0, 16.0}, 10.0, {1.0, 4.0}, 24.0};
+  // T = 1500: the pattern has grown to its full amplitude (the reference's RMS deviation of
+  // a is 1.12 then, 1.22 at t = 5000) while the spots have not yet begun their slow drift,
+  // whose end positions any perturbation changes (at t = 5000 even 20 cells/λ are 0.5 off).
+  if (quick) return {4.0, 1500.0, {4.0, 8.0, 16.0}, 10.0, {1.0, 4.0}, 24.0};
   return {
-      6.0, 5000.0, {4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 16.0, 20.0}, 10.0, {0.5, 1.0, 2.0, 4.0, 8.0},
+      6.0, 1500.0, {4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 16.0, 20.0}, 10.0, {0.5, 1.0, 2.0, 4.0, 8.0},
       40.0};
 }
 
@@ -96,13 +99,18 @@ double sample(const GridRun& grid, double x, double y, double domain) {
          ty * ((1 - tx) * at(fx, fy + 1) + tx * at(fx + 1, fy + 1));
 }
 
-double relative_error(const GridRun& run, const GridRun& reference, double domain) {
+/// RMS deviation of a from its mean: the pattern's amplitude.
+double spread(const GridRun& run) {
   double mean = 0.0;
-  for (const double v : reference.a) mean += v;
-  mean /= static_cast<double>(reference.a.size());
-  double spread = 0.0;
-  for (const double v : reference.a) spread += (v - mean) * (v - mean);
-  spread = std::sqrt(spread / static_cast<double>(reference.a.size()));
+  for (const double v : run.a) mean += v;
+  mean /= static_cast<double>(run.a.size());
+  double sum = 0.0;
+  for (const double v : run.a) sum += (v - mean) * (v - mean);
+  return std::sqrt(sum / static_cast<double>(run.a.size()));
+}
+
+double relative_error(const GridRun& run, const GridRun& reference, double domain) {
+  const double amplitude = spread(reference);
   const double h = domain / run.n;
   double sum = 0.0;
   for (int j = 0; j < run.n; ++j) {
@@ -112,7 +120,7 @@ double relative_error(const GridRun& run, const GridRun& reference, double domai
       sum += d * d;
     }
   }
-  return std::sqrt(sum / (static_cast<double>(run.n) * run.n)) / spread;
+  return std::sqrt(sum / (static_cast<double>(run.n) * run.n)) / amplitude;
 }
 
 }  // namespace
@@ -136,6 +144,12 @@ RdChart run_rd_chart(bool quick, const std::function<void()>& after_run) {
   const GridRun reference =
       run_grid(setup, chart.wavelength, setup.reference_edges, "explicit", 0.0);
   chart.reference_seconds = reference.report.seconds;
+  chart.reference_amplitude = spread(reference);
+  {
+    double mean = 0.0;
+    for (const double v : reference.a) mean += v;
+    chart.reference_mean = mean / static_cast<double>(reference.a.size());
+  }
   tick();
   auto add = [&](const std::string& series, double edges, double dt) {
     const GridRun run = run_grid(setup, chart.wavelength, edges, series, dt);
@@ -153,7 +167,7 @@ LogLogPlot chart_plot(const RdChart& chart) {
   char title[256];
   std::snprintf(title, sizeof title,
                 "Turk spots, %.0f x %.0f periodic square: relative L2 error of a at t = %.0f vs "
-                "a %.0f cells/wavelength explicit reference",
+                "%.0f cells/λ explicit",
                 chart.domain, chart.domain, chart.time, chart.reference_edges);
   plot.title = title;
   plot.x_label = "wall time to t = T, 1 thread (s)";
@@ -191,6 +205,8 @@ nlohmann::json to_json(const RdChart& chart) {
           {"time", chart.time},
           {"reference_edges_per_wavelength", chart.reference_edges},
           {"reference_seconds", chart.reference_seconds},
+          {"reference_mean_a", chart.reference_mean},
+          {"reference_rms_deviation_a", chart.reference_amplitude},
           {"rows", rows}};
 }
 

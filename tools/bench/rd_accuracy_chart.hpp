@@ -2,9 +2,10 @@
 /// \file
 /// `texgen bench rd --chart`: error against wall time of Turk's spots on a periodic square,
 /// explicit at 4..20 cells per wavelength and IMEX at several time steps, each against a fine
-/// explicit reference. The error is the relative L2 difference of a at a fixed time T
-/// (the reference sampled at each run's cell centres by periodic bilinear interpolation, over
-/// the reference's RMS deviation from its mean). The initial perturbation (Turk's β) is a
+/// explicit reference (40 cells per wavelength). The error is the relative L2 difference of a
+/// at a fixed time T, when the pattern has its full amplitude but the spots have not begun
+/// to drift (the reference sampled at each run's cell centres by periodic bilinear
+/// interpolation, over the reference's RMS deviation from its mean). The initial perturbation (Turk's β) is a
 /// smooth periodic function of position, the same on every grid, so the runs converge to one
 /// pattern as they are refined.
 
@@ -35,6 +36,8 @@ struct RdChart {
   double time = 0.0;             ///< T, time units
   double reference_edges = 0.0;  ///< the reference's cells per λ
   double reference_seconds = 0.0;
+  double reference_mean = 0.0;       ///< mean of the reference's a at T
+  double reference_amplitude = 0.0;  ///< RMS deviation of the reference's a from its mean
   std::vector<RdChartRow> rows;
 };
 

@@ -12,7 +12,8 @@
 namespace texgen::surfaces::rd {
 
 /// The 5-point Laplacian of an n × n periodic grid of spacing h (pattern units): L has 1 for
-/// each of the 4 neighbours and -4 on the diagonal, M = h², λmax = 8 / h².
+/// each of the 4 neighbours and -4 on the diagonal, M = h², λmax = 8 / h², and
+/// periodic_grid = {n, h} (so simulate() steps it with the SIMD stencil kernel when n ≥ 3).
 /// Cell (i, j) is index j·n + i, centred at ((i + 0.5)·h, (j + 0.5)·h).
 DiffusionOperator periodic_grid_operator(int n, double h);
 

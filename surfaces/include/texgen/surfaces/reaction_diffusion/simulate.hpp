@@ -1,10 +1,11 @@
 #pragma once
 /// \file
 /// Time stepping of a two-species reaction on any discrete domain (a periodic grid, a mesh)
-/// given its diffusion operator ∇²u ≈ M⁻¹ L u: explicit (forward Euler) or IMEX (implicit
-/// diffusion by a cached sparse Cholesky factorisation, explicit reaction), chosen from the
-/// stability limits; stops at steady state; detects blow-up (NaN, Inf, runaway growth) and
-/// recovers with smaller or implicit steps. Concentrations stay finite and ≥ 0.
+/// given its diffusion operator ∇²u ≈ M⁻¹ L u: explicit (forward Euler, by the fastest
+/// kernel of ExplicitStepper: explicit_stepper.hpp) or IMEX (implicit diffusion by a cached
+/// sparse Cholesky factorisation, explicit reaction), chosen from the stability limits;
+/// stops at steady state; detects blow-up (NaN, Inf, runaway growth) and recovers with
+/// smaller or implicit steps. Concentrations stay finite and ≥ 0.
 
 #include <cstdint>
 #include <string>
