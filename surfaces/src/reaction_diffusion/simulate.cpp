@@ -22,7 +22,10 @@ namespace texgen::surfaces::rd {
 namespace {
 
 constexpr double kRunaway = 1e6;           // a concentration beyond this is a blow-up
-constexpr double kImplicitStepCost = 8.0;  // explicit steps per IMEX step, same wall time
+// Explicit steps per IMEX step of the same wall time: on the bunny's 48,570-vertex simulation
+// mesh an IMEX step (two serial sparse Cholesky solves) took 13.4 ms, a mesh-ell explicit
+// step 0.14 ms (2 threads; a grid-stencil step is cheaper still).
+constexpr double kImplicitStepCost = 64.0;
 
 std::string number(double v) {
   char buffer[32];
@@ -212,7 +215,7 @@ StepReport simulate(const Reaction& r, const DiffusionOperator& op, const std::v
   } else if (c.scheme == "explicit") {
     report.why = "asked (--set scheme=explicit)";
   } else {
-    // An implicit step (two sparse Cholesky solves) costs about as much as 8 explicit ones.
+    // An implicit step (two sparse Cholesky solves) costs about as much as 64 explicit ones.
     implicit = reaction_dt > kImplicitStepCost * explicit_dt;
     report.why = std::string(implicit ? "imex" : "explicit") + ": the explicit limit " +
                  number(report.explicit_limit) + " (2 / (D·λmax), λmax " +
