@@ -72,5 +72,17 @@ TEST(RdStepping, ExplicitAndImexAgreeWhereBothAreStable) {
   EXPECT_LT(worst, 0.02 * scale + 1e-3) << worst << " vs change " << scale;
 }
 
+TEST(RdStepping, ImexReachesSteadyState) {
+  // A cell held at its floor keeps its reaction rate in the IMEX step: zeroing it (as the
+  // explicit residual does) let implicit diffusion fill the cell step after step, and IMEX
+  // never settled (residual 0.12 at any dt).
+  const System system =
+      make_system("spots", {{"domain", 30.0}, {"scheme", "imex"}, {"dt", 2.0}}, 4);
+  const GridPattern grid = grow_on_grid(system, 0, core::Progress::silent());
+  const StepReport& report = grid.pattern.stages.at(0);
+  EXPECT_EQ(report.scheme, "imex");
+  EXPECT_TRUE(report.steady) << report.residual << " at t = " << report.time;
+}
+
 }  // namespace
 }  // namespace texgen::surfaces::rd
