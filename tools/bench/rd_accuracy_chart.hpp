@@ -5,9 +5,9 @@
 /// explicit reference (40 cells per wavelength). The error is the relative L2 difference of a
 /// at a fixed time T, when the pattern has its full amplitude but the spots have not begun
 /// to drift (the reference sampled at each run's cell centres by periodic bilinear
-/// interpolation, over the reference's RMS deviation from its mean). The initial perturbation (Turk's β) is a
-/// smooth periodic function of position, the same on every grid, so the runs converge to one
-/// pattern as they are refined.
+/// interpolation, over the reference's RMS deviation from its mean). The initial perturbation
+/// (Turk's β) is a smooth periodic function of position, the same on every grid, so the runs
+/// converge to one pattern as they are refined.
 
 #include <functional>
 #include <string>

@@ -21,7 +21,7 @@
 namespace texgen::surfaces::rd {
 namespace {
 
-constexpr double kRunaway = 1e6;           // a concentration beyond this is a blow-up
+constexpr double kRunaway = 1e6;  // a concentration beyond this is a blow-up
 // Explicit steps per IMEX step of the same wall time: on the bunny's 48,570-vertex simulation
 // mesh an IMEX step (two serial sparse Cholesky solves) took 13.4 ms, a mesh-ell explicit
 // step 0.14 ms (2 threads; a grid-stencil step is cheaper still).
