@@ -20,7 +20,12 @@ struct LevelGrid {
   std::size_t at(int x, int y) const {
     return static_cast<std::size_t>(wrap(y, height)) * width + wrap(x, width);
   }
+  /// v modulo n in [0, n); offsets are at most a neighbourhood, so one add or subtract
+  /// almost always does (a division per neighbour was the search's largest cost).
   static int wrap(int v, int n) {
+    if (v >= 0 && v < n) return v;
+    if (v < 0 && v >= -n) return v + n;
+    if (v >= n && v < 2 * n) return v - n;
     v %= n;
     return v < 0 ? v + n : v;
   }
