@@ -1,5 +1,7 @@
 #include "texgen/synthesis/exemplar/exemplar_checks.hpp"
 
+#include "exemplar/gaussian_blur.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -28,34 +30,6 @@ double variance(const std::vector<double>& v) {
   return sq / static_cast<double>(v.size());
 }
 
-/// Separable Gaussian blur with clamped edges.
-std::vector<double> blurred(const std::vector<double>& image, int w, int h, double sigma) {
-  const int reach = std::max(1, static_cast<int>(std::ceil(3.0 * sigma)));
-  std::vector<double> kernel(static_cast<std::size_t>(2 * reach + 1));
-  double sum = 0.0;
-  for (int i = -reach; i <= reach; ++i)
-    sum += kernel[static_cast<std::size_t>(i + reach)] = std::exp(-0.5 * i * i / (sigma * sigma));
-  for (double& k : kernel) k /= sum;
-  std::vector<double> tmp(image.size()), out(image.size());
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      double acc = 0.0;
-      for (int i = -reach; i <= reach; ++i)
-        acc += kernel[static_cast<std::size_t>(i + reach)] *
-               image[static_cast<std::size_t>(y) * w + std::clamp(x + i, 0, w - 1)];
-      tmp[static_cast<std::size_t>(y) * w + x] = acc;
-    }
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      double acc = 0.0;
-      for (int i = -reach; i <= reach; ++i)
-        acc += kernel[static_cast<std::size_t>(i + reach)] *
-               tmp[static_cast<std::size_t>(std::clamp(y + i, 0, h - 1)) * w + x];
-      out[static_cast<std::size_t>(y) * w + x] = acc;
-    }
-  return out;
-}
-
 std::string fixed(double v) {
   char text[32];
   std::snprintf(text, sizeof text, "%.2f", v);
@@ -82,7 +56,8 @@ ExemplarStatistics exemplar_statistics(const Exemplar& exemplar, int neighbourho
       if (count > 0) means.push_back(sum / count);
     }
   stats.block_mean_spread = std::sqrt(variance(means) / total);
-  stats.large_scale_share = variance(blurred(y, w, h, std::min(w, h) / 6.0)) / total;
+  stats.large_scale_share =
+      variance(detail::gaussian_blur(y, w, h, 1, std::min(w, h) / 6.0)) / total;
   return stats;
 }
 

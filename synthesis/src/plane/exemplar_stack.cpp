@@ -1,49 +1,11 @@
 #include "exemplar_stack.hpp"
 
+#include "exemplar/gaussian_blur.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace texgen::synthesis::plane {
-namespace {
-
-/// Separable Gaussian blur with clamped edges, sigma in texels.
-std::vector<float> blur(const std::vector<float>& image, int width, int height, double sigma) {
-  if (sigma <= 0.0) return image;
-  const int reach = static_cast<int>(std::ceil(3.0 * sigma));
-  std::vector<float> kernel(static_cast<std::size_t>(2 * reach + 1));
-  double sum = 0.0;
-  for (int i = -reach; i <= reach; ++i) {
-    const double w = std::exp(-0.5 * i * i / (sigma * sigma));
-    kernel[static_cast<std::size_t>(i + reach)] = static_cast<float>(w);
-    sum += w;
-  }
-  for (float& w : kernel) w = static_cast<float>(static_cast<double>(w) / sum);
-  const auto at = [&](const std::vector<float>& src, int x, int y, int c) {
-    x = std::clamp(x, 0, width - 1);
-    y = std::clamp(y, 0, height - 1);
-    return src[(static_cast<std::size_t>(y) * width + x) * kFeatureChannels + c];
-  };
-  std::vector<float> rows(image.size()), out(image.size());
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x)
-      for (int c = 0; c < kFeatureChannels; ++c) {
-        float acc = 0.0f;
-        for (int i = -reach; i <= reach; ++i)
-          acc += kernel[static_cast<std::size_t>(i + reach)] * at(image, x + i, y, c);
-        rows[(static_cast<std::size_t>(y) * width + x) * kFeatureChannels + c] = acc;
-      }
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x)
-      for (int c = 0; c < kFeatureChannels; ++c) {
-        float acc = 0.0f;
-        for (int i = -reach; i <= reach; ++i)
-          acc += kernel[static_cast<std::size_t>(i + reach)] * at(rows, x, y + i, c);
-        out[(static_cast<std::size_t>(y) * width + x) * kFeatureChannels + c] = acc;
-      }
-  return out;
-}
-
-}  // namespace
 
 int StackLevel::index(glm::ivec2 texel) const {
   const int x = std::clamp(texel.x - margin, 0, valid_width - 1);
@@ -78,7 +40,8 @@ StackLevel build_stack_level(const Exemplar& exemplar, int level, int radius) {
 
   std::vector<float> pixels(static_cast<std::size_t>(out.width) * out.height * kFeatureChannels);
   exemplar.color.get_pixels(exemplar.color.roi(), OIIO::TypeDesc::FLOAT, pixels.data());
-  out.color = blur(pixels, out.width, out.height, level == 0 ? 0.0 : 0.5 * out.spacing);
+  out.color = detail::gaussian_blur(pixels, out.width, out.height, kFeatureChannels,
+                                    level == 0 ? 0.0 : 0.5 * out.spacing);
 
   out.neighbourhoods.assign(out.centre_count() * static_cast<std::size_t>(out.dim), 0.0f);
   for (int i = 0; i < static_cast<int>(out.centre_count()); ++i) {
