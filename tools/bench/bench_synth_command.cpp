@@ -11,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include <OpenImageIO/imagebufalgo.h>
 #include <tbb/task_arena.h>
 #include <nlohmann/json.hpp>
 
@@ -22,7 +21,7 @@
 #include "texgen/core/text_file.hpp"
 #include "texgen/synthesis/exemplar/exemplar.hpp"
 #include "texgen/synthesis/plane/synthesize.hpp"
-#include "texgen/synthesis/quality/quality_report.hpp"
+#include "texgen/synthesis/quality/output_quality.hpp"
 #include "texgen/synthesis/transfer/synthesized_maps.hpp"
 
 namespace texgen::cli {
@@ -40,7 +39,7 @@ struct BenchSynthOptions {
 /// One timed configuration: median seconds and the quality of the last run's output.
 struct Run {
   double seconds = 0.0;
-  synthesis::QualityReport quality;
+  synthesis::OutputQuality quality;
   int levels = 0;
 };
 
@@ -53,11 +52,8 @@ Run timed(const synthesis::Exemplar& exemplar, const synthesis::PlaneOptions& op
         [&] { result = synthesis::synthesize_plane(exemplar, options, core::Progress::silent()); });
   });
   run.levels = result.report.levels;
-  OIIO::ImageBuf color = synthesis::transfer_maps(exemplar, result.map).color;
-  if (options.width > 512) {
-    color = OIIO::ImageBufAlgo::cut(color, OIIO::ROI(0, 512, 0, 512, 0, 1, 0, 3));
-  }
-  arena.execute([&] { run.quality = synthesis::measure_quality(exemplar.color, color); });
+  const OIIO::ImageBuf color = synthesis::transfer_maps(exemplar, result.map).color;
+  arena.execute([&] { run.quality = synthesis::measure_output_quality(exemplar.color, color); });
   return run;
 }
 
@@ -95,16 +91,17 @@ void run_bench_synth(const BenchSynthOptions& options, const GlobalOptions& glob
       {"threads", options.threads},     {"repeats_256", options.repeats},
       {"synth_256_s", small.seconds},   {"synth_1024_s", large.seconds},
       {"quality_256", run_json(small)}, {"quality_1024", run_json(large)}};
-  result["quality_1024"]["measured_on"] = "512x512 crop";
   std::cout << std::fixed << std::setprecision(4) << "synth from " << options.exemplar << " ("
             << exemplar.width() << "x" << exemplar.height_px() << "), " << options.threads
             << " threads\n"
             << "  256^2   " << small.seconds << " s (median of " << options.repeats
-            << ", target <= 0.3 s)  coherence " << std::setprecision(6) << small.quality.coherence
-            << "  copy_frac_16 " << small.quality.copy_fraction << "\n"
+            << ", target <= 0.3 s)  coherence " << std::setprecision(6)
+            << small.quality.report.coherence << "  copy_frac_16 "
+            << small.quality.report.copy_fraction << "\n"
             << std::setprecision(4) << "  1024^2  " << large.seconds
-            << " s (target <= 3 s)  coherence " << std::setprecision(6) << large.quality.coherence
-            << "  copy_frac_16 " << large.quality.copy_fraction << " (512^2 crop)\n";
+            << " s (target <= 3 s)  coherence " << std::setprecision(6)
+            << large.quality.report.coherence << "  copy_frac_16 "
+            << large.quality.report.copy_fraction << " (" << large.quality.measured_on << ")\n";
 
   if (!options.all.empty()) {
     nlohmann::json rows = nlohmann::json::array();
@@ -120,8 +117,8 @@ void run_bench_synth(const BenchSynthOptions& options, const GlobalOptions& glob
       rows.push_back(row);
       std::cout << "  " << std::left << std::setw(12) << file.stem().string() << std::right << " "
                 << std::setprecision(3) << run.seconds << " s  coherence " << std::setprecision(6)
-                << run.quality.coherence << "  copy_frac_16 " << std::setprecision(3)
-                << run.quality.copy_fraction << "\n";
+                << run.quality.report.coherence << "  copy_frac_16 " << std::setprecision(3)
+                << run.quality.report.copy_fraction << "\n";
     }
     result["exemplars_256"] = rows;
   }
@@ -143,9 +140,9 @@ void run_bench_synth(const BenchSynthOptions& options, const GlobalOptions& glob
         o.neighbourhood = neighbourhoods[n];
         o.iterations = iterations;
         const Run run = timed(exemplar, o, arena, 1);
-        plot.points.push_back({run.seconds, std::max(run.quality.coherence, 1e-9),
+        plot.points.push_back({run.seconds, std::max(run.quality.report.coherence, 1e-9),
                                "i" + std::to_string(iterations) + " copy " +
-                                   std::to_string(run.quality.copy_fraction).substr(0, 4),
+                                   std::to_string(run.quality.report.copy_fraction).substr(0, 4),
                                static_cast<std::size_t>(n)});
         nlohmann::json row = run_json(run);
         row["neighbourhood"] = neighbourhoods[n];
@@ -158,7 +155,7 @@ void run_bench_synth(const BenchSynthOptions& options, const GlobalOptions& glob
       synthesis::PlaneOptions o = sized(256);
       o.levels = levels;
       const Run run = timed(exemplar, o, arena, 1);
-      plot.points.push_back({run.seconds, std::max(run.quality.coherence, 1e-9),
+      plot.points.push_back({run.seconds, std::max(run.quality.report.coherence, 1e-9),
                              "L" + std::to_string(run.levels), plot.series.size() - 1});
       nlohmann::json row = run_json(run);
       row["levels_asked"] = levels;

@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include <OpenImageIO/imagebufalgo.h>
 #include <tbb/task_arena.h>
 
 #include "global_options.hpp"
@@ -23,6 +22,7 @@
 #include "texgen/synthesis/exemplar/exemplar.hpp"
 #include "texgen/synthesis/plane/settings.hpp"
 #include "texgen/synthesis/plane/synthesize.hpp"
+#include "texgen/synthesis/quality/output_quality.hpp"
 #include "texgen/synthesis/quality/quality_report.hpp"
 #include "texgen/synthesis/transfer/synthesized_maps.hpp"
 
@@ -40,30 +40,6 @@ struct SynthRequest {
   std::string output;
   std::string name;
 };
-
-/// Largest output edge measured whole; larger outputs are measured on a centred crop (the
-/// exact nearest-neighbour search grows with the output's area).
-constexpr int kQualityCrop = 512;
-
-/// The quality report of the synthesised colour, with what it was measured on.
-nlohmann::json measure_output_quality(const synthesis::Exemplar& exemplar,
-                                      const OIIO::ImageBuf& color, const GlobalOptions& global) {
-  OIIO::ImageBuf measured = color;
-  const int w = color.spec().width, h = color.spec().height;
-  std::string region = "whole output";
-  if (w > kQualityCrop || h > kQualityCrop) {
-    const int cw = std::min(w, kQualityCrop), ch = std::min(h, kQualityCrop);
-    OIIO::ROI roi((w - cw) / 2, (w - cw) / 2 + cw, (h - ch) / 2, (h - ch) / 2 + ch, 0, 1, 0, 3);
-    measured = OIIO::ImageBufAlgo::cut(color, roi);
-    region = "centred " + std::to_string(cw) + "x" + std::to_string(ch) + " crop";
-  }
-  synthesis::QualityReport report;
-  tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
-  arena.execute([&] { report = synthesis::measure_quality(exemplar.color, measured); });
-  nlohmann::json out = report;
-  out["measured_on"] = region;
-  return out;
-}
 
 void run_synth(const SynthRequest& request, const GlobalOptions& global) {
   if (request.exemplar.empty()) {
@@ -98,7 +74,8 @@ void run_synth(const SynthRequest& request, const GlobalOptions& global) {
     std::cerr << "texgen synth: warning: " << warning << "\n";
   }
   synthesis::SynthesizedMaps maps = synthesis::transfer_maps(exemplar, synthesis.map);
-  const nlohmann::json quality = measure_output_quality(exemplar, maps.color, global);
+  nlohmann::json quality;
+  arena.execute([&] { quality = synthesis::measure_output_quality(exemplar.color, maps.color); });
   const std::string height_source = maps.height_source;
   nlohmann::json parameters = synthesis::settings_json(settings);
   parameters["exemplar"] = request.exemplar;

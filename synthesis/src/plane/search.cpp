@@ -36,6 +36,9 @@ std::vector<float> usage(const StackLevel& level, const LevelGrid& grid) {
   return count;
 }
 
+/// The four grid neighbours.
+constexpr glm::ivec2 kSteps[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+
 }  // namespace
 
 void search_pass(const StackLevel& level, LevelGrid& grid, const SearchControls& controls) {
@@ -83,8 +86,7 @@ void search_pass(const StackLevel& level, LevelGrid& grid, const SearchControls&
               int largest = 0;
               if (previous[q] == i)
                 largest = regions.size[static_cast<std::size_t>(regions.region[q])];
-              for (const glm::ivec2 e :
-                   {glm::ivec2(1, 0), glm::ivec2(-1, 0), glm::ivec2(0, 1), glm::ivec2(0, -1)}) {
+              for (const glm::ivec2 e : kSteps) {
                 const std::size_t n = grid.at(x + e.x, y + e.y);
                 if (level.centre(previous[n]) == c + s * e)
                   largest =
@@ -111,8 +113,7 @@ void search_pass(const StackLevel& level, LevelGrid& grid, const SearchControls&
             };
             consider(previous[q]);
             consider(level.index(grid.coord[q]));
-            const glm::ivec2 steps[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
-            for (const glm::ivec2 e : steps) {
+            for (const glm::ivec2 e : kSteps) {
               const glm::ivec2 c = level.centre(previous[grid.at(x + e.x, y + e.y)]) - s * e;
               if (c.x >= level.margin && c.y >= level.margin &&
                   c.x < level.margin + level.valid_width && c.y < level.margin + level.valid_height)
