@@ -2,12 +2,14 @@
 # io/), the uv atlas (atlas/), baking a field into it (bake/), displacement (displacement/),
 # mesh in -> textured mesh out (texturing/), closest-point queries (closest_point/, Embree's
 # BVH, linked privately), isotropic remeshing to a target edge length (remesh/), the cotangent
-# Laplacian (laplacian/) and reaction-diffusion on grids and surfaces (reaction_diffusion/).
+# Laplacian (laplacian/), smooth N-fold tangent direction fields (direction_field/) and
+# reaction-diffusion on grids and surfaces (reaction_diffusion/).
 # texgen::preview — the Phong preview renderer (Embree), a target of its own (preview/), so
 # what makes textures does not carry the renderer.
 find_package(TinyGLTF REQUIRED CONFIG)  # Debian libtinygltf-dev
 
 set(surfaces_rooms mesh io atlas bake displacement texturing closest_point remesh laplacian
+  direction_field
   reaction_diffusion)
 list(TRANSFORM surfaces_rooms APPEND "/*.cpp" OUTPUT_VARIABLE surfaces_globs)
 list(TRANSFORM surfaces_globs PREPEND "src/")
