@@ -2,7 +2,7 @@
 # exemplar and its companion maps (exemplar/), the per-pixel quality report (quality/),
 # synthesis in the plane to an exemplar-coordinate map (plane/) and the field that carries
 # a coordinate map through the tile and atlas bakes (transfer/).
-set(synthesis_rooms exemplar quality plane transfer)
+set(synthesis_rooms exemplar quality plane surface transfer)
 list(TRANSFORM synthesis_rooms APPEND "/*.cpp" OUTPUT_VARIABLE synthesis_globs)
 list(TRANSFORM synthesis_globs PREPEND "src/")
 file(GLOB synthesis_sources CONFIGURE_DEPENDS ${synthesis_globs})

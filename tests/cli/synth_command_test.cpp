@@ -91,5 +91,50 @@ TEST(CliSynth, BadInputIsRefusedInOneLineWithNothingWritten) {
   expect_refused(sandbox, "synth sample.png");
 }
 
+const char* kOctahedron =
+    "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
+    "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n";
+
+TEST(CliSynth, OnAMeshWritesTheTexturedMeshItsSetAndTheSurfaceReport) {
+  const Sandbox sandbox;
+  write_exemplar(sandbox.work() / "sample.png", 32, 32);
+  sandbox.write_file("octa.off", kOctahedron);
+  const RunResult result = sandbox.run(
+      "synth sample.png --mesh octa.off --format ply --size 128 --set iterations=2 -o out");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  for (const char* file : {"octa.ply", "octa_basecolor.png", "octa_height.png", "octa_normal.png",
+                           "octa_displacement.exr", "octa.json", "octa_quality.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(sandbox.work() / "out" / file)) << file;
+  }
+  const nlohmann::json manifest = read_json(sandbox.work() / "out" / "octa.json");
+  EXPECT_EQ(manifest["generator"], "synthesis:surface");
+  EXPECT_EQ(manifest["tileable"], false);
+  const nlohmann::json& surface = manifest["synthesis"]["surface"];
+  EXPECT_GT(surface["levels"][0]["vertices"].get<int>(), 1000);
+  EXPECT_EQ(surface["direction_field"]["index_sum"], 2.0);  // the octahedron is a sphere
+  // Default texel size: the exemplar's width spans a third of the largest extent (2 units).
+  EXPECT_NEAR(surface["exemplar_span"].get<double>(), 2.0 / 3.0, 1e-9);
+  const nlohmann::json quality = read_json(sandbox.work() / "out" / "octa_quality.json");
+  EXPECT_EQ(quality["coherent_edges"], surface["coherent_edges"]);
+  EXPECT_NE(result.out.find("coherent edges"), std::string::npos);
+}
+
+TEST(CliSynth, OnAMeshBadInputIsRefusedInOneLineWithNothingWritten) {
+  const Sandbox sandbox;
+  write_exemplar(sandbox.work() / "sample.png", 32, 32);
+  sandbox.write_file("octa.off", kOctahedron);
+  sandbox.write_file("broken.off", "OFF\n6 8 0\n1 0 0\n");
+  expect_refused(sandbox, "synth sample.png --mesh no-such.off -o out");
+  expect_refused(sandbox, "synth sample.png --mesh broken.off -o out");
+  expect_refused(sandbox, "synth sample.png --mesh octa.off --format fbx -o out");
+  expect_refused(sandbox, "synth sample.png --mesh octa.off --symmetry 3 -o out");
+  expect_refused(sandbox, "synth sample.png --mesh octa.off --direction diagonal -o out");
+  expect_refused(sandbox, "synth sample.png --mesh octa.off --axis 0,0,0 -o out");
+  expect_refused(sandbox, "synth sample.png --mesh octa.off --texel-size -1 -o out");
+  EXPECT_NE(expect_refused(sandbox, "synth sample.png --mesh octa.off --texel-size 1e-6 -o out")
+                .find("--texel-size"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace texgen::cli::testing

@@ -2,17 +2,21 @@
 // image (and its optional height and normal maps), written through the set writer.
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include <tbb/task_arena.h>
+#include <glm/geometric.hpp>
 
 #include "global_options.hpp"
 #include "output_folder.hpp"
 #include "parameter_overrides.hpp"
+#include "synth_mesh_run.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/core/progress.hpp"
 #include "texgen/core/staged_files.hpp"
@@ -39,7 +43,26 @@ struct SynthRequest {
   std::vector<std::string> assignments;
   std::string output;
   std::string name;
+  bool size_given = false;
+  std::string mesh;
+  std::string format = "obj";
+  double texel_size = 0.0;
+  std::string direction = "axis";
+  std::string axis = "0,1,0";
+  int symmetry = 1;
 };
+
+glm::dvec3 parse_axis(const std::string& text) {
+  glm::dvec3 axis(0.0);
+  char comma1 = 0, comma2 = 0;
+  std::istringstream in(text);
+  in >> axis.x >> comma1 >> axis.y >> comma2 >> axis.z;
+  if (!in || comma1 != ',' || comma2 != ',' || !in.eof() ||
+      !(glm::length(axis) > 0.0 && std::isfinite(glm::length(axis)))) {
+    throw core::Error("--axis " + text, "give three numbers X,Y,Z, not all zero (e.g. 0,1,0)");
+  }
+  return axis;
+}
 
 void run_synth(const SynthRequest& request, const GlobalOptions& global) {
   if (request.exemplar.empty()) {
@@ -54,6 +77,26 @@ void run_synth(const SynthRequest& request, const GlobalOptions& global) {
 
   synthesis::SynthesisSettings settings =
       synthesis::apply_settings({}, parse_assignments(request.assignments));
+  if (!request.mesh.empty()) {
+    settings.plane.seed = parse_seed(request.seed, 1);
+    synthesis::SurfaceOptions surface;
+    surface.texel_size = request.texel_size;
+    surface.iterations = settings.plane.iterations;
+    surface.direction.guide = surfaces::parse_direction_guide(request.direction);
+    surface.direction.axis = parse_axis(request.axis);
+    surface.direction.symmetry = request.symmetry;
+    SynthMeshRequest mesh;
+    mesh.mesh = request.mesh;
+    mesh.format = request.format;
+    mesh.size = request.size_given ? request.size : 1024;
+    mesh.output = request.output;
+    mesh.name = request.name;
+    mesh.files["exemplar"] = request.exemplar;
+    if (!request.height.empty()) mesh.files["height_exemplar"] = request.height;
+    if (!request.normal.empty()) mesh.files["normal_exemplar"] = request.normal;
+    run_synth_on_mesh(mesh, exemplar, settings, surface, global);
+    return;
+  }
   settings.plane.width = settings.plane.height = request.size;
   settings.plane.seed = parse_seed(request.seed, 1);
   synthesis::check_plane_options(exemplar, settings.plane);
@@ -154,9 +197,42 @@ void register_synth(CLI::App& app, const GlobalOptions& global) {
       ->type_name("DIR");
   synth->add_option("--name", request->name, "File name prefix (default: the exemplar's stem)")
       ->type_name("NAME");
-  synth->add_option("--size", request->size, "Output edge in texels, 8..16384")
+  CLI::Option* size =
+      synth
+          ->add_option("--size", request->size,
+                       "Output edge in texels, 8..16384 (default 256; with --mesh the atlas "
+                       "maps' edge, default 1024)")
+          ->type_name("N")
+          ->check(CLI::Range(8, 16384));
+  synth
+      ->add_option("--mesh", request->mesh,
+                   "Synthesise over this mesh's surface (OBJ, PLY, OFF, STL, glTF) and bake into "
+                   "its atlas: mesh in, textured mesh out")
+      ->type_name("FILE");
+  synth->add_option("--format", request->format, "Textured mesh format with --mesh: obj, gltf, ply")
+      ->type_name("FMT")
+      ->capture_default_str();
+  synth
+      ->add_option("--texel-size", request->texel_size,
+                   "With --mesh: object units per exemplar texel (default: the exemplar's width "
+                   "spans a third of the mesh's largest extent)")
+      ->type_name("S")
+      ->check(CLI::PositiveNumber);
+  synth
+      ->add_option("--direction", request->direction,
+                   "With --mesh: what the exemplar's up follows: axis (--axis projected onto the "
+                   "surface) or curvature (the least principal curvature direction)")
+      ->type_name("GUIDE")
+      ->capture_default_str();
+  synth->add_option("--axis", request->axis, "With --direction axis: the object-space up, X,Y,Z")
+      ->type_name("X,Y,Z")
+      ->capture_default_str();
+  synth
+      ->add_option("--symmetry", request->symmetry,
+                   "With --mesh: rotational symmetry of the direction field, 1, 2, 4 or 6 (2 or 4 "
+                   "for textures that look alike turned by 180 or 90 degrees: fewer "
+                   "singularities)")
       ->type_name("N")
-      ->check(CLI::Range(8, 16384))
       ->capture_default_str();
   synth->add_flag("--tileable", request->tileable,
                   "The set wraps exactly (it always does: synthesis runs on a torus)");
@@ -170,9 +246,21 @@ void register_synth(CLI::App& app, const GlobalOptions& global) {
            "transferred\nthrough the same map. The same seed gives the same bytes at any "
            "thread count.\n\nQuality report (<name>_quality.json and the manifest; 7x7 patches, "
            "as texmetrics):\n" +
-           synthesis::describe_quality_figures();
+           synthesis::describe_quality_figures() +
+           "\nOn a mesh (--mesh) the texture grows over the surface itself, coarse to fine on "
+           "remeshed copies\n(vertices 2 texels apart at the finest level), neighbourhoods "
+           "gathered in each vertex's tangent\nframe with the exemplar's up along a smooth "
+           "direction field; the bake looks each atlas texel\nup on that surface, so seams "
+           "cannot show. <name>_quality.json then holds, per level, the\nvertices, "
+           "mean_match_error (mean per-element squared difference between each vertex's "
+           "gathered\n7x7 neighbourhood and its matched exemplar neighbourhood: an upper bound "
+           "of the coherence\nabove) and coherent_edges (share of surface edges inside "
+           "continuous exemplar patches), and\nthe direction field's singular faces.\n";
   });
-  synth->callback([request, &global] { run_synth(*request, global); });
+  synth->callback([request, size, &global] {
+    request->size_given = size->count() > 0;
+    run_synth(*request, global);
+  });
 }
 
 }  // namespace texgen::cli

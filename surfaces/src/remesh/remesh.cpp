@@ -45,6 +45,10 @@ void check_arguments(double target_edge, const RemeshOptions& options) {
         kWhat, "iterations " + std::to_string(options.iterations) + " out of range [1, 100]");
   }
   if (options.max_vertices < 1) throw core::Error(kWhat, "max_vertices must be >= 1");
+  if (!(options.decimate_below > 0.0 && options.decimate_below <= 1.0)) {
+    throw core::Error(kWhat,
+                      "decimate_below " + number(options.decimate_below) + " out of range (0, 1]");
+  }
   if (!(options.boundary_tolerance >= 0.0 && options.boundary_tolerance <= 1.0)) {
     throw core::Error(
         kWhat, "boundary_tolerance " + number(options.boundary_tolerance) + " out of range [0, 1]");
@@ -121,7 +125,8 @@ RemeshResult remesh_to_edge_length(const TriMesh& mesh, double target_edge,
   report.estimated_vertices = static_cast<std::size_t>(std::llround(estimate));
 
   const SurfaceLocator original(work);  // its own copy of the input triangles
-  if (options.decimate_fine_input && remesh_detail::mean_edge_length(work) < 0.5 * h) {
+  if (options.decimate_fine_input &&
+      remesh_detail::mean_edge_length(work) < options.decimate_below * h) {
     const std::size_t target = std::max<std::size_t>(report.estimated_vertices, 4);
     if (target < work.n_vertices()) {
       report.decimated_vertices = remesh_detail::decimate_to(work, target);

@@ -1,7 +1,7 @@
 #include "search.hpp"
 
 #include "copy_regions.hpp"
-#include "quality/float4.hpp"
+#include "neighbourhood_distance.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,22 +12,6 @@
 
 namespace texgen::synthesis::plane {
 namespace {
-
-/// Squared distance, stopping once it reaches `bound` (checked per neighbourhood row; rows
-/// are padded to whole Float4s with zeros in both vectors).
-float distance(const float* a, const float* b, int rows, int row_stride, float bound) {
-  float sum = 0.0f;
-  for (int r = 0; r < rows; ++r, a += row_stride, b += row_stride) {
-    detail::Float4 acc{0.0f, 0.0f, 0.0f, 0.0f};
-    for (int j = 0; j < row_stride; j += 4) {
-      const detail::Float4 d = detail::load4(a + j) - detail::load4(b + j);
-      acc += d * d;
-    }
-    sum += detail::horizontal_sum(acc);
-    if (sum >= bound) return sum;
-  }
-  return sum;
-}
 
 /// Usage count of every exemplar neighbourhood by the previous pass.
 std::vector<float> usage(const StackLevel& level, const LevelGrid& grid) {
@@ -103,8 +87,8 @@ void search_pass(const StackLevel& level, LevelGrid& grid, const SearchControls&
               if (tried_count < 24) tried[tried_count++] = i;
               const float extra = penalty(i) + region_cost(i);
               if (extra >= best_total) return;
-              const float d = distance(query.data(), level.vector(i), edge, level.row_stride,
-                                       best_total - extra);
+              const float d = neighbourhood_distance(query.data(), level.vector(i), edge,
+                                                     level.row_stride, best_total - extra);
               if (d + extra < best_total) {
                 best_total = d + extra;
                 best_cost = d;

@@ -29,6 +29,10 @@ struct RemeshOptions {
   /// metric, boundary vertices locked) to about the estimated vertex count, which saves
   /// most of the collapsing. Default on.
   bool decimate_fine_input = true;
+  /// "Needlessly fine" above: the input's mean edge is below this fraction of the target.
+  /// Default 0.5; range (0, 1]. A hierarchy coarsening a clean mesh by 2x per level passes
+  /// 0.75, so decimation (fast) rather than collapsing (slow) does the work.
+  double decimate_below = 0.5;
   /// Boundaries are coarsened too: a boundary vertex may collapse along a boundary edge
   /// shorter than 4/5 h onto its neighbour when it lies within boundary_tolerance · h of the
   /// chord that replaces its two boundary edges (so the boundary moves by at most that).
