@@ -2,7 +2,8 @@
 # The main job on its built-in defaults, into ./out: a marble texture set and its preview on
 # a sphere, then the built-in torus textured with marble (UV atlas, baked maps, OBJ + MTL)
 # and its preview, then Turk's reaction-diffusion spots (a tileable set) and their preview,
-# then a texture synthesised from a sample image (a tileable set with its quality report).
+# then a texture synthesised from a sample image (a tileable set with its quality report) and
+# the same sample grown over the torus' surface (a textured mesh) with their previews.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 "$root/scripts/build.sh" release texgen  # only what the demo runs; scripts/test.sh builds the rest
@@ -21,3 +22,5 @@ fi
 name="$(basename "${sample%.*}")"
 "$texgen" synth "$sample" -o out
 "$texgen" preview out --name "$name" --mesh sphere -o "out/${name}_preview.png"
+"$texgen" synth "$sample" --mesh out/torus.obj --name "${name}_torus" -o out
+"$texgen" preview out --name "${name}_torus" --mesh "out/${name}_torus.obj" -o "out/${name}_torus_preview.png"
