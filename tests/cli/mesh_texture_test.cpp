@@ -22,26 +22,49 @@ const char* kOctahedron =
     "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n"
     "3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n";
 
-TEST(CliMeshTexture, ObjOutputHasMeshMaterialAndEveryMap) {
-  Sandbox sandbox;
+/// Runs `texgen -q mesh octa.off --texture solid:marble OPTIONS -o out` on the octahedron in
+/// `sandbox`; returns the output folder.
+std::filesystem::path texture_octahedron(const Sandbox& sandbox, const std::string& options) {
   sandbox.write_file("octa.off", kOctahedron);
   const testing::RunResult result =
-      sandbox.run("-q mesh octa.off --texture solid:marble --size 64 -o out");
-  ASSERT_EQ(result.exit_code, 0) << result.err;
-  const std::filesystem::path out = sandbox.work() / "out";
+      sandbox.run("-q mesh octa.off --texture solid:marble " + options + " -o out");
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+  return sandbox.work() / "out";
+}
+
+TEST(CliMeshTexture, ObjOutputHasMeshMaterialAndEveryMap) {
+  Sandbox sandbox;
+  const std::filesystem::path out = texture_octahedron(sandbox, "--size 64");
   for (const char* file : {"octa.obj", "octa.mtl", "octa.json"}) {
     EXPECT_TRUE(std::filesystem::exists(out / file)) << file;
   }
   for (const std::string& suffix : testing::map_suffixes()) {
     EXPECT_TRUE(std::filesystem::exists(out / ("octa" + suffix))) << suffix;
   }
+  // By default the MTL is Blender's flavour: the normal map on map_Bump.
   const std::string mtl = testing::read_text(out / "octa.mtl");
-  EXPECT_NE(mtl.find("map_Kd octa_basecolor.png"), std::string::npos) << mtl;
+  EXPECT_NE(mtl.find("\nmap_Kd octa_basecolor.png\n"), std::string::npos) << mtl;
+  EXPECT_NE(mtl.find("\nmap_Bump -bm 1 octa_normal.png\n"), std::string::npos) << mtl;
+  EXPECT_EQ(mtl.find("octa_height.png"), std::string::npos) << mtl;
   const nlohmann::json manifest = testing::read_json(out / "octa.json");
+  EXPECT_EQ(manifest.at("mesh_file"), "octa.obj");
+  EXPECT_EQ(manifest.at("mtl_flavour"), "blender");
   EXPECT_EQ(manifest.at("generator"), "solid:marble");
   EXPECT_EQ(manifest.at("atlas").at("flipped_triangles"), 0);
   EXPECT_TRUE(manifest.contains("object_frame"));
   EXPECT_EQ(testing::decode(out / "octa_basecolor.png").spec.width, 64);
+}
+
+TEST(CliMeshTexture, MtlSpecNamesHeightNormalAndDisplacementOnTheSpecKeys) {
+  Sandbox sandbox;
+  const std::filesystem::path out = texture_octahedron(sandbox, "--size 32 --mtl spec");
+  const std::string mtl = testing::read_text(out / "octa.mtl");
+  EXPECT_NE(mtl.find("\nmap_Kd octa_basecolor.png\n"), std::string::npos) << mtl;
+  EXPECT_NE(mtl.find("\nmap_Bump -bm "), std::string::npos) << mtl;
+  EXPECT_NE(mtl.find(" octa_height.png\n"), std::string::npos) << mtl;
+  EXPECT_NE(mtl.find("\nnorm octa_normal.png\n"), std::string::npos) << mtl;
+  EXPECT_NE(mtl.find("\ndisp octa_displacement.exr\n"), std::string::npos) << mtl;
+  EXPECT_EQ(testing::read_json(out / "octa.json").at("mtl_flavour"), "spec");
 }
 
 TEST(CliMeshTexture, DefaultMeshWithGltfAndPly) {
@@ -55,6 +78,10 @@ TEST(CliMeshTexture, DefaultMeshWithGltfAndPly) {
       found |= entry.path().extension() == std::string(".") + format;
     }
     EXPECT_TRUE(found) << format;
+    // Only an OBJ has an MTL flavour.
+    const nlohmann::json manifest = testing::read_json(sandbox.work() / "out" / "torus.json");
+    EXPECT_EQ(manifest.at("mesh_file"), std::string("torus.") + format);
+    EXPECT_FALSE(manifest.contains("mtl_flavour")) << format;
   }
 }
 
@@ -86,6 +113,7 @@ TEST(CliMeshTexture, BadInputGivesOneLineAndWritesNothing) {
       {"mesh octa.off --texture noise:marble -o out", "noise"},
       {"mesh octa.off --texture solid:marble --size 100000 -o out", "--size"},
       {"mesh octa.off --texture solid:marble --format fbx -o out", "fbx"},
+      {"mesh octa.off --texture solid:marble --mtl maya -o out", "maya"},
       {"mesh octa.off --texture solid:marble --set nope=1 -o out", "nope"},
   };
   for (const auto& [arguments, names] : cases) {

@@ -46,6 +46,9 @@ TEST(CliRd, BadInputIsRefusedInOneLineWithNothingWritten) {
   expect_refused(sandbox, "rd spots --set colour=1 -o out");
   expect_refused(sandbox, "rd spots --set domain=100000 -o out");
   expect_refused(sandbox, "rd spots --mesh no-such-file.obj -o out");
+  EXPECT_NE(
+      expect_refused(sandbox, "rd spots --mesh no-such-file.obj --mtl maya -o out").find("maya"),
+      std::string::npos);
 }
 
 }  // namespace

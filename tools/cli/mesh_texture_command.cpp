@@ -10,6 +10,7 @@
 
 #include <tbb/task_arena.h>
 
+#include "mtl_option.hpp"
 #include "output_folder.hpp"
 #include "solid_field_options.hpp"
 #include "texgen/core/error.hpp"
@@ -38,6 +39,7 @@ struct MeshTextureRequest {
   bool displace = false;
   double target_edge = 0.0;
   std::string format = "obj";
+  std::string mtl = "blender";
   std::string output;
   std::string name;
 };
@@ -81,6 +83,7 @@ void run_mesh_texture(const MeshTextureRequest& request, const GlobalOptions& gl
                       "must be > 0 texture units per object unit (0 = fit the mesh)");
   }
   const surfaces::MeshFormat format = surfaces::parse_mesh_format(request.format);
+  const surfaces::MtlFlavour mtl_flavour = surfaces::parse_mtl_flavour(request.mtl);
   SolidFieldRequest field_request = request.field;
   field_request.pattern = solid_pattern(request.texture);
   SolidFieldChoice choice = resolve_solid_field(field_request, 0.0, "texgen mesh");
@@ -115,7 +118,7 @@ void run_mesh_texture(const MeshTextureRequest& request, const GlobalOptions& gl
   manifest["seed"] = choice.seed;
   manifest["tileable"] = false;
   manifest["object_frame"] = field.frame();
-  manifest["mesh_file"] = stem + surfaces::mesh_format_extension(format);
+  surfaces::record_mesh_file(manifest, format, stem, mtl_flavour);
   manifest["timings_ms"]["setup"] = choice.setup_ms;
   manifest["command_line"] = global.command_line;
   if (choice.preset) manifest["preset"] = request.field.preset;
@@ -123,7 +126,7 @@ void run_mesh_texture(const MeshTextureRequest& request, const GlobalOptions& gl
   tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
   arena.execute([&] {
     core::StagedFiles staged(request.output);
-    surfaces::stage_textured_mesh(textured, format, stem, staged);
+    surfaces::stage_textured_mesh(textured, format, stem, staged, mtl_flavour);
     staged.commit();
   });
   output.keep();
@@ -190,6 +193,7 @@ void register_mesh_texture(CLI::App& mesh, const GlobalOptions& global) {
   mesh.add_option("--format", request->format, "Output format: obj (with mtl), gltf, ply")
       ->type_name("FMT")
       ->capture_default_str();
+  add_mtl_option(mesh, request->mtl);
   mesh.callback([request, &mesh, &global] {
     if (mesh.get_subcommands().empty()) run_mesh_texture(*request, global);
   });

@@ -12,6 +12,7 @@
 #include <tbb/task_arena.h>
 
 #include "global_options.hpp"
+#include "mtl_option.hpp"
 #include "output_folder.hpp"
 #include "parameter_overrides.hpp"
 #include "pattern_help.hpp"
@@ -37,6 +38,7 @@ struct RdRequest {
   bool tileable = false;
   std::string mesh;
   std::string format = "obj";
+  std::string mtl = "blender";
   std::string output;
   std::string name;
   bool list = false;
@@ -147,9 +149,9 @@ void run_rd(const RdRequest& request, const GlobalOptions& global) {
   if (request.mesh.empty()) {
     run_grid(request, system, global);
   } else {
-    run_rd_on_mesh(
-        RdMeshRequest{request.mesh, request.format, request.size, request.output, request.name},
-        system, global);
+    run_rd_on_mesh(RdMeshRequest{request.mesh, request.format, request.mtl, request.size,
+                                 request.output, request.name},
+                   system, global);
   }
 }
 
@@ -174,6 +176,7 @@ void register_rd(CLI::App& app, const GlobalOptions& global) {
   rd->add_option("--format", request->format, "Textured mesh format: obj, gltf or ply")
       ->type_name("FORMAT")
       ->capture_default_str();
+  add_mtl_option(*rd, request->mtl);
   rd->add_option("--size", request->size, "Map edge in texels, 1..16384")
       ->type_name("N")
       ->check(CLI::Range(1, kMaxSize))

@@ -19,6 +19,7 @@ namespace texgen::cli {
 void run_rd_on_mesh(const RdMeshRequest& request, const surfaces::rd::System& system,
                     const GlobalOptions& global) {
   const surfaces::MeshFormat format = surfaces::parse_mesh_format(request.format);
+  const surfaces::MtlFlavour mtl_flavour = surfaces::parse_mtl_flavour(request.mtl);
   surfaces::SurfaceMesh mesh = surfaces::import_mesh(request.mesh);
   const std::string stem =
       !request.name.empty() ? request.name : std::filesystem::path(request.mesh).stem().string();
@@ -48,7 +49,7 @@ void run_rd_on_mesh(const RdMeshRequest& request, const surfaces::rd::System& sy
   manifest["version"] = TEXGEN_VERSION;
   manifest["seed"] = system.seed;
   manifest["tileable"] = false;
-  manifest["mesh_file"] = stem + surfaces::mesh_format_extension(format);
+  surfaces::record_mesh_file(manifest, format, stem, mtl_flavour);
   manifest["command_line"] = global.command_line;
   nlohmann::json rd = grown.to_json();
   rd["system"] = system.name;
@@ -56,7 +57,7 @@ void run_rd_on_mesh(const RdMeshRequest& request, const surfaces::rd::System& sy
   tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
   arena.execute([&] {
     core::StagedFiles staged(request.output);
-    surfaces::stage_textured_mesh(textured, format, stem, staged);
+    surfaces::stage_textured_mesh(textured, format, stem, staged, mtl_flavour);
     staged.commit();
   });
   output.keep();

@@ -14,6 +14,7 @@ namespace texgen::cli {
 struct RdMeshRequest {
   std::string mesh;    ///< input mesh file
   std::string format;  ///< obj, gltf or ply
+  std::string mtl;     ///< OBJ's MTL flavour: blender or spec (surfaces::MtlFlavour)
   int size = 1024;     ///< atlas map edge, texels
   std::string output;  ///< output folder
   std::string name;    ///< file stem (default: the mesh's)

@@ -1,16 +1,21 @@
 // Wavefront OBJ + MTL writer.
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <string>
 #include <utility>
 
 #include "io/export_common.hpp"
+#include "texgen/core/error.hpp"
 #include "texgen/surfaces/io/export.hpp"
 
 namespace texgen::surfaces {
 
 namespace {
+
+constexpr std::array<std::pair<MtlFlavour, const char*>, 2> kMtlFlavourNames{
+    {{MtlFlavour::blender, "blender"}, {MtlFlavour::spec, "spec"}}};
 
 void append_vec3(std::string& out, const char* keyword, const glm::dvec3& v) {
   out += keyword;
@@ -30,8 +35,15 @@ void append_color(std::string& out, const char* keyword, const glm::vec3& c) {
   out += '\n';
 }
 
-std::string mtl_text(const MaterialFiles& material) {
-  std::string out = "# texgen material\nnewmtl " + material.name + "\n";
+void append_bump(std::string& out, float bump_multiplier, const std::string& map) {
+  out += "map_Bump -bm ";
+  detail::append_number(out, bump_multiplier);
+  out += " " + map + "\n";
+}
+
+std::string mtl_text(const MaterialFiles& material, MtlFlavour flavour) {
+  std::string out = "# texgen material (" + std::string(mtl_flavour_name(flavour)) +
+                    " flavour)\nnewmtl " + material.name + "\n";
   append_color(out, "Ka", material.ka);
   append_color(out, "Kd", material.kd);
   append_color(out, "Ks", material.ks);
@@ -39,13 +51,18 @@ std::string mtl_text(const MaterialFiles& material) {
   detail::append_number(out, material.ns);
   out += "\nillum 2\n";
   if (!material.basecolor.empty()) out += "map_Kd " + material.basecolor + "\n";
-  if (!material.height.empty()) {
-    out += "map_Bump -bm ";
-    detail::append_number(out, material.bump_scale);
-    out += " " + material.height + "\n";
+  switch (flavour) {
+    case MtlFlavour::blender:
+      // The normal map where Blender looks for it, at the Normal Map node's full strength.
+      if (!material.normal.empty()) append_bump(out, 1.0f, material.normal);
+      if (!material.displacement.empty()) out += "disp " + material.displacement + "\n";
+      break;
+    case MtlFlavour::spec:
+      if (!material.height.empty()) append_bump(out, material.bump_scale, material.height);
+      if (!material.displacement.empty()) out += "disp " + material.displacement + "\n";
+      if (!material.normal.empty()) out += "norm " + material.normal + "\n";
+      break;
   }
-  if (!material.displacement.empty()) out += "disp " + material.displacement + "\n";
-  if (!material.normal.empty()) out += "norm " + material.normal + "\n";
   return out;
 }
 
@@ -100,6 +117,20 @@ std::string obj_text(const SurfaceMesh& surface, const MaterialFiles& material,
 
 }  // namespace
 
+MtlFlavour parse_mtl_flavour(const std::string& name) {
+  for (const auto& [flavour, flavour_name] : kMtlFlavourNames) {
+    if (name == flavour_name) return flavour;
+  }
+  throw core::Error("MTL flavour '" + name + "'", "unknown; valid flavours: blender, spec");
+}
+
+const char* mtl_flavour_name(MtlFlavour flavour) {
+  for (const auto& [known, name] : kMtlFlavourNames) {
+    if (known == flavour) return name;
+  }
+  return "";
+}
+
 MaterialFiles material_for_texture_set(const std::string& set_name, float height_amplitude) {
   MaterialFiles material;
   material.name = set_name;  // MTL names end at whitespace
@@ -115,20 +146,20 @@ MaterialFiles material_for_texture_set(const std::string& set_name, float height
 }
 
 void stage_obj(const SurfaceMesh& mesh, const MaterialFiles& material, const std::string& stem,
-               core::StagedFiles& staged) {
+               core::StagedFiles& staged, MtlFlavour flavour) {
   detail::check_export_stem(stem);
   const std::string obj_name = stem + ".obj";
   const std::string mtl_name = stem + ".mtl";
   detail::check_material(material, mesh, staged.final_path(obj_name).string());
   detail::stage_bytes(staged, obj_name, obj_text(mesh, material, mtl_name));
-  detail::stage_bytes(staged, mtl_name, mtl_text(material));
+  detail::stage_bytes(staged, mtl_name, mtl_text(material, flavour));
 }
 
 void write_obj(const SurfaceMesh& mesh, const MaterialFiles& material,
-               const std::filesystem::path& obj_path) {
+               const std::filesystem::path& obj_path, MtlFlavour flavour) {
   const detail::PathParts parts = detail::split_mesh_path(obj_path);
   core::StagedFiles staged(parts.folder);
-  stage_obj(mesh, material, parts.stem, staged);
+  stage_obj(mesh, material, parts.stem, staged, flavour);
   staged.commit();
 }
 

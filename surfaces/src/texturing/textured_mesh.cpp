@@ -161,14 +161,14 @@ TexturedMesh texture_mesh(SurfaceMesh mesh, const core::Field& field,
 }
 
 void stage_textured_mesh(const TexturedMesh& textured, MeshFormat format, const std::string& stem,
-                         core::StagedFiles& staged) {
+                         core::StagedFiles& staged, MtlFlavour mtl_flavour) {
   const core::TextureSet& set = textured.bake.set;
   core::stage_texture_set(set, staged);
   MaterialFiles material = material_for_texture_set(set.name, set.height_amplitude);
   material.name = set.name;
   switch (format) {
     case MeshFormat::obj:
-      stage_obj(textured.mesh, material, stem, staged);
+      stage_obj(textured.mesh, material, stem, staged, mtl_flavour);
       break;
     case MeshFormat::gltf:
       stage_gltf(textured.mesh, material, stem, staged);
@@ -177,6 +177,12 @@ void stage_textured_mesh(const TexturedMesh& textured, MeshFormat format, const 
       stage_ply(textured.mesh, vertex_colors(textured), stem, staged);
       break;
   }
+}
+
+void record_mesh_file(nlohmann::json& manifest, MeshFormat format, const std::string& stem,
+                      MtlFlavour mtl_flavour) {
+  manifest["mesh_file"] = stem + mesh_format_extension(format);
+  if (format == MeshFormat::obj) manifest["mtl_flavour"] = mtl_flavour_name(mtl_flavour);
 }
 
 }  // namespace texgen::surfaces

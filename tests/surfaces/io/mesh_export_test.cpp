@@ -174,38 +174,71 @@ TEST(MeshExport, ObjNormalsAreTheMeshsUnitVertexNormals) {
   EXPECT_EQ(v, torus.mesh.n_vertices());
 }
 
-TEST(MeshExport, MtlHoldsPhongCoefficientsAndEveryMap) {
+/// The MTL write_obj() writes for the cube with `material` in `flavour`.
+std::string cube_mtl(const MaterialFiles& material, MtlFlavour flavour) {
   ScratchDir dir;
+  write_obj(build_surface_mesh(make_cube()), material, dir / "box.obj", flavour);
+  return read_file(dir / "box.mtl");
+}
+
+MaterialFiles rock_material() {
   MaterialFiles material = material_for_texture_set("rock", 0.125f);
   material.ka = glm::vec3(0.1f, 0.2f, 0.3f);
   material.kd = glm::vec3(0.9f, 0.8f, 0.7f);
   material.ks = glm::vec3(0.5f);
   material.ns = 64.0f;
-  write_obj(build_surface_mesh(make_cube()), material, dir / "box.obj");
-  EXPECT_EQ(read_file(dir / "box.mtl"),
-            "# texgen material\n"
-            "newmtl rock\n"
-            "Ka 0.1 0.2 0.3\n"
-            "Kd 0.9 0.8 0.7\n"
-            "Ks 0.5 0.5 0.5\n"
-            "Ns 64\n"
-            "illum 2\n"
-            "map_Kd rock_basecolor.png\n"
-            "map_Bump -bm 0.25 rock_height.png\n"
-            "disp rock_displacement.exr\n"
-            "norm rock_normal.png\n");
+  return material;
+}
+
+/// The MTL of rock_material() in `flavour`, whose map lines are `map_lines`.
+std::string rock_mtl(const std::string& flavour, const std::string& map_lines) {
+  return "# texgen material (" + flavour +
+         " flavour)\n"
+         "newmtl rock\n"
+         "Ka 0.1 0.2 0.3\n"
+         "Kd 0.9 0.8 0.7\n"
+         "Ks 0.5 0.5 0.5\n"
+         "Ns 64\n"
+         "illum 2\n"
+         "map_Kd rock_basecolor.png\n" +
+         map_lines;
+}
+
+TEST(MeshExport, SpecMtlNamesHeightOnMapBumpNormalOnNormAndDisplacementOnDisp) {
+  EXPECT_EQ(cube_mtl(rock_material(), MtlFlavour::spec),
+            rock_mtl("spec",
+                     "map_Bump -bm 0.25 rock_height.png\n"
+                     "disp rock_displacement.exr\n"
+                     "norm rock_normal.png\n"));
+}
+
+TEST(MeshExport, BlenderMtlNamesTheNormalMapOnMapBumpAtStrengthOne) {
+  const std::string expected = rock_mtl("blender",
+                                        "map_Bump -bm 1 rock_normal.png\n"
+                                        "disp rock_displacement.exr\n");
+  EXPECT_EQ(cube_mtl(rock_material(), MtlFlavour::blender), expected);
+  // The default flavour is Blender's.
+  ScratchDir dir;
+  write_obj(build_surface_mesh(make_cube()), rock_material(), dir / "box.obj");
+  EXPECT_EQ(read_file(dir / "box.mtl"), expected);
 }
 
 TEST(MeshExport, MtlLeavesOutMapsThatAreNotNamed) {
-  ScratchDir dir;
   MaterialFiles material;
   material.basecolor = "only_colour.png";
-  write_obj(build_surface_mesh(make_cube()), material, dir / "box.obj");
-  const std::string mtl = read_file(dir / "box.mtl");
-  EXPECT_NE(mtl.find("map_Kd only_colour.png\n"), std::string::npos);
-  EXPECT_EQ(mtl.find("map_Bump"), std::string::npos);
-  EXPECT_EQ(mtl.find("disp"), std::string::npos);
-  EXPECT_EQ(mtl.find("norm"), std::string::npos);
+  for (const MtlFlavour flavour : {MtlFlavour::blender, MtlFlavour::spec}) {
+    SCOPED_TRACE(mtl_flavour_name(flavour));
+    const std::string mtl = cube_mtl(material, flavour);
+    EXPECT_NE(mtl.find("map_Kd only_colour.png\n"), std::string::npos);
+    EXPECT_EQ(mtl.find("map_Bump"), std::string::npos);
+    EXPECT_EQ(mtl.find("disp"), std::string::npos);
+    EXPECT_EQ(mtl.find("norm"), std::string::npos);
+  }
+  // Blender's flavour has no key for a height map alone.
+  material.height = "only_height.png";
+  EXPECT_EQ(cube_mtl(material, MtlFlavour::blender).find("only_height"), std::string::npos);
+  EXPECT_NE(cube_mtl(material, MtlFlavour::spec).find("map_Bump -bm 1 only_height.png\n"),
+            std::string::npos);
 }
 
 TEST(MeshExport, GltfRoundTripKeepsPositionsFacesAndUvsToFloatPrecision) {
@@ -442,6 +475,15 @@ TEST(MeshExport, BadInputIsRefusedWithTheReason) {
   EXPECT_TRUE(std::filesystem::is_empty(dir.path()));
 }
 
+TEST(MeshExport, MtlFlavourNamesParseBackAndUnknownOnesAreRefused) {
+  for (const MtlFlavour flavour : {MtlFlavour::blender, MtlFlavour::spec}) {
+    EXPECT_EQ(parse_mtl_flavour(mtl_flavour_name(flavour)), flavour);
+  }
+  const std::string error = export_error([] { parse_mtl_flavour("maya"); });
+  EXPECT_NE(error.find("'maya'"), std::string::npos) << error;
+  EXPECT_NE(error.find("blender, spec"), std::string::npos) << error;
+}
+
 TEST(MeshExport, StagedMeshAndTextureSetLandInOneCommit) {
   ScratchDir dir;
   const SurfaceMesh mesh = build_surface_mesh(make_cube());
@@ -463,7 +505,7 @@ TEST(MeshExport, StagedMeshAndTextureSetLandInOneCommit) {
   }
   // The MTL's map names are the files the set wrote.
   const std::string mtl = read_file(dir / "crate.mtl");
-  EXPECT_NE(mtl.find("map_Bump -bm 0.1 crate_height.png"), std::string::npos);
+  EXPECT_NE(mtl.find("map_Bump -bm 1 crate_normal.png"), std::string::npos);
 
   // An abandoned stage leaves nothing behind.
   ScratchDir other;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
 
 #include "texgen/core/field.hpp"
 #include "texgen/core/progress.hpp"
@@ -17,6 +18,7 @@
 #include "texgen/surfaces/atlas/uv_atlas.hpp"
 #include "texgen/surfaces/bake/atlas_bake.hpp"
 #include "texgen/surfaces/displacement/displaced_mesh.hpp"
+#include "texgen/surfaces/io/export.hpp"
 #include "texgen/surfaces/mesh/repair.hpp"
 #include "texgen/surfaces/mesh/surface_mesh.hpp"
 
@@ -58,10 +60,17 @@ TexturedMesh texture_mesh(SurfaceMesh mesh, const core::Field& field,
                           const TexturedMeshOptions& options, int threads,
                           core::Progress& progress);
 
-/// Stages the texture set and `<stem>.<format>` (plus .mtl or .bin) into `staged`.
-/// PLY gets per-vertex colours: the basecolor map sampled at each vertex's first uv.
+/// Stages the texture set and `<stem>.<format>` (plus .mtl or .bin) into `staged`; an OBJ's
+/// MTL names the maps by `mtl_flavour` (io/export.hpp). PLY gets per-vertex colours: the
+/// basecolor map sampled at each vertex's first uv.
 void stage_textured_mesh(const TexturedMesh& textured, MeshFormat format, const std::string& stem,
-                         core::StagedFiles& staged);
+                         core::StagedFiles& staged, MtlFlavour mtl_flavour = MtlFlavour::blender);
+
+/// Records in a set's `manifest` the mesh file stage_textured_mesh() writes with the same
+/// arguments: "mesh_file" = `<stem><extension>` and, for OBJ, "mtl_flavour" =
+/// mtl_flavour_name().
+void record_mesh_file(nlohmann::json& manifest, MeshFormat format, const std::string& stem,
+                      MtlFlavour mtl_flavour);
 
 /// Centre of `mesh`'s bounding box and the texture scale that maps its largest extent to 1
 /// texture unit (so a design made over the unit tile looks alike on any mesh).
