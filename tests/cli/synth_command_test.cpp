@@ -128,6 +128,7 @@ TEST(CliSynth, OnAMeshBadInputIsRefusedInOneLineWithNothingWritten) {
   expect_refused(sandbox, "synth sample.png --mesh broken.off -o out");
   expect_refused(sandbox, "synth sample.png --mesh octa.off --format fbx -o out");
   expect_refused(sandbox, "synth sample.png --mesh octa.off --symmetry 3 -o out");
+  expect_refused(sandbox, "synth sample.png --mesh octa.off --mtl maya -o out");
   expect_refused(sandbox, "synth sample.png --mesh octa.off --direction diagonal -o out");
   expect_refused(sandbox, "synth sample.png --mesh octa.off --axis 0,0,0 -o out");
   expect_refused(sandbox, "synth sample.png --mesh octa.off --texel-size -1 -o out");

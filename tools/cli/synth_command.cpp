@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include "global_options.hpp"
+#include "mtl_option.hpp"
 #include "output_folder.hpp"
 #include "parameter_overrides.hpp"
 #include "synth_mesh_run.hpp"
@@ -46,6 +47,7 @@ struct SynthRequest {
   bool size_given = false;
   std::string mesh;
   std::string format = "obj";
+  std::string mtl = "blender";
   double texel_size = 0.0;
   std::string direction = "axis";
   std::string axis = "0,1,0";
@@ -88,6 +90,7 @@ void run_synth(const SynthRequest& request, const GlobalOptions& global) {
     SynthMeshRequest mesh;
     mesh.mesh = request.mesh;
     mesh.format = request.format;
+    mesh.mtl = request.mtl;
     mesh.size = request.size_given ? request.size : 1024;
     mesh.output = request.output;
     mesh.name = request.name;
@@ -212,6 +215,7 @@ void register_synth(CLI::App& app, const GlobalOptions& global) {
   synth->add_option("--format", request->format, "Textured mesh format with --mesh: obj, gltf, ply")
       ->type_name("FMT")
       ->capture_default_str();
+  add_mtl_option(*synth, request->mtl);
   synth
       ->add_option("--texel-size", request->texel_size,
                    "With --mesh: object units per exemplar texel (default: the exemplar's width "

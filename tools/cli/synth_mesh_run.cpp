@@ -22,6 +22,7 @@ void run_synth_on_mesh(const SynthMeshRequest& request, const synthesis::Exempla
                        synthesis::SurfaceOptions options, const GlobalOptions& global) {
   const auto start = std::chrono::steady_clock::now();
   const surfaces::MeshFormat format = surfaces::parse_mesh_format(request.format);
+  const surfaces::MtlFlavour mtl_flavour = surfaces::parse_mtl_flavour(request.mtl);
   options.neighbourhood = settings.plane.neighbourhood;
   options.levels = settings.plane.levels;
   options.occurrence_weight = settings.plane.occurrence_weight;
@@ -79,7 +80,7 @@ void run_synth_on_mesh(const SynthMeshRequest& request, const synthesis::Exempla
   manifest["version"] = TEXGEN_VERSION;
   manifest["seed"] = options.seed;
   manifest["tileable"] = false;
-  manifest["mesh_file"] = stem + surfaces::mesh_format_extension(format);
+  surfaces::record_mesh_file(manifest, format, stem, mtl_flavour);
   manifest["command_line"] = global.command_line;
   nlohmann::json synth;
   synth["exemplar_size"] = {exemplar.width(), exemplar.height_px()};
@@ -89,7 +90,7 @@ void run_synth_on_mesh(const SynthMeshRequest& request, const synthesis::Exempla
   manifest["synthesis"] = synth;
   arena.execute([&] {
     core::StagedFiles staged(request.output);
-    surfaces::stage_textured_mesh(textured, format, stem, staged);
+    surfaces::stage_textured_mesh(textured, format, stem, staged, mtl_flavour);
     const std::string report_file = stem + "_quality.json";
     core::detail::write_text_file(quality.dump(2) + "\n", staged.stage(report_file),
                                   staged.final_path(report_file));

@@ -14,12 +14,13 @@ namespace texgen::cli {
 
 /// The mesh side of the `synth` command line.
 struct SynthMeshRequest {
-  std::string mesh;      ///< input mesh file
-  std::string format;    ///< obj, gltf or ply
-  int size = 1024;       ///< atlas map edge, texels
-  std::string output;    ///< output folder
-  std::string name;      ///< file stem (default: the mesh's)
-  nlohmann::json files;  ///< exemplar file names, for the manifest
+  std::string mesh;             ///< input mesh file
+  std::string format;           ///< obj, gltf or ply
+  std::string mtl = "blender";  ///< OBJ's MTL flavour: blender or spec (surfaces::MtlFlavour)
+  int size = 1024;              ///< atlas map edge, texels
+  std::string output;           ///< output folder
+  std::string name;             ///< file stem (default: the mesh's)
+  nlohmann::json files;         ///< exemplar file names, for the manifest
 };
 
 /// Synthesises `exemplar` over the mesh with `options` (neighbourhood, levels, iterations,
