@@ -14,17 +14,29 @@ namespace texgen::synthesis::plane {
 
 inline constexpr int kFeatureChannels = 3;
 
-/// One stack level and its neighbourhood vectors.
+/// One stack level and its neighbourhoods. A neighbourhood is `edge` rows of `edge` RGB
+/// samples `spacing` texels apart; its vector is those rows, each padded with zeros to
+/// `row_stride` floats. The rows are not stored per neighbourhood (at the finest level of a
+/// 128^2 exemplar that is 10 MB, read at random): `samples` holds the exemplar split by
+/// phase (x mod spacing, y mod spacing) so that the samples of one row are contiguous, and
+/// a neighbourhood is an offset into it plus `sample_pitch` floats per row. Rows read
+/// row_stride floats; the floats past edge * 3 belong to the next samples and must be
+/// masked off.
 struct StackLevel {
   int spacing = 1;                        ///< exemplar texels between neighbourhood samples (2^l)
   int width = 0, height = 0;              ///< exemplar size
   int radius = 3;                         ///< neighbourhood half-width in samples
   int margin = 3;                         ///< radius * spacing: first valid centre
   int valid_width = 0, valid_height = 0;  ///< valid centres per row / column
-  int row_stride = 0;  ///< floats per neighbourhood row: edge * 3 rounded up to 4 (zero padded)
-  int dim = 0;         ///< floats per neighbourhood vector: edge * row_stride
-  std::vector<float> color;           ///< width * height * 3, this level's blurred exemplar
-  std::vector<float> neighbourhoods;  ///< valid centres * dim, row-major by centre
+  int row_stride = 0;         ///< floats per neighbourhood row: edge * 3 rounded up to 4
+  int dim = 0;                ///< floats per neighbourhood vector: edge * row_stride
+  std::vector<float> color;   ///< width * height * 3, this level's blurred exemplar
+  std::vector<float> color4;  ///< the same, 4 floats per texel (the fourth is 0)
+  /// Per phase, the level's exemplar subsampled by `spacing` with `radius` clamped samples
+  /// of border on every side (and row_stride spare floats at the end).
+  std::vector<float> samples;
+  int sample_pitch = 0;      ///< floats from one row of `samples` to the next
+  std::vector<int> rows_at;  ///< offset in `samples` of every neighbourhood's first row
   /// Mean squared distance of a neighbourhood vector to the mean vector: the scale of
   /// match errors at this level.
   float spread = 0.0f;
@@ -40,7 +52,13 @@ struct StackLevel {
   const float* texel_color(glm::ivec2 texel) const {
     return &color[(static_cast<std::size_t>(texel.y) * width + texel.x) * kFeatureChannels];
   }
-  const float* vector(int i) const { return &neighbourhoods[static_cast<std::size_t>(i) * dim]; }
+  const float* texel_color4(glm::ivec2 texel) const {
+    return &color4[(static_cast<std::size_t>(texel.y) * width + texel.x) * 4];
+  }
+  /// First row of neighbourhood i (the next rows follow every sample_pitch floats).
+  const float* rows(int i) const {
+    return &samples[static_cast<std::size_t>(rows_at[static_cast<std::size_t>(i)])];
+  }
 };
 
 /// Builds level `level` (0 = finest) for neighbourhoods of edge 2 * radius + 1.
