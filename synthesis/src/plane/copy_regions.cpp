@@ -1,5 +1,6 @@
 #include "copy_regions.hpp"
 
+#include <algorithm>
 #include <numeric>
 
 namespace texgen::synthesis::plane {
@@ -16,9 +17,11 @@ int find(std::vector<int>& parent, int x) {
 
 }  // namespace
 
-CopyRegions copy_regions(const StackLevel& level, const LevelGrid& grid) {
+void copy_regions(const StackLevel& level, const LevelGrid& grid, CopyRegions& out) {
   const int n = static_cast<int>(grid.size());
-  std::vector<int> parent(grid.size());
+  // Union-find in out.region: parent links, the lower index the root.
+  std::vector<int>& parent = out.region;
+  parent.resize(grid.size());
   std::iota(parent.begin(), parent.end(), 0);
   const auto join = [&](int a, int b) {
     a = find(parent, a);
@@ -37,15 +40,12 @@ CopyRegions copy_regions(const StackLevel& level, const LevelGrid& grid) {
       if (level.centre(grid.nearest[static_cast<std::size_t>(down)]) == c + glm::ivec2(0, s))
         join(q, down);
     }
-  CopyRegions out;
-  out.region.resize(grid.size());
   out.size.assign(grid.size(), 0);
   for (int q = 0; q < n; ++q) {
     const int root = find(parent, q);
-    out.region[static_cast<std::size_t>(q)] = root;
+    parent[static_cast<std::size_t>(q)] = root;
     ++out.size[static_cast<std::size_t>(root)];
   }
-  return out;
 }
 
 }  // namespace texgen::synthesis::plane

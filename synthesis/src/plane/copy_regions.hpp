@@ -14,7 +14,8 @@ struct CopyRegions {
   std::vector<int> size;    ///< positions in each region
 };
 
-/// Regions of grid.nearest (periodic: runs continue across the edges).
-CopyRegions copy_regions(const StackLevel& level, const LevelGrid& grid);
+/// Regions of grid.nearest (periodic: runs continue across the edges), into `out` (its
+/// vectors are reused). A region's id is its lowest position index.
+void copy_regions(const StackLevel& level, const LevelGrid& grid, CopyRegions& out);
 
 }  // namespace texgen::synthesis::plane

@@ -7,12 +7,6 @@
 
 namespace texgen::synthesis::plane {
 
-int StackLevel::index(glm::ivec2 texel) const {
-  const int x = std::clamp(texel.x - margin, 0, valid_width - 1);
-  const int y = std::clamp(texel.y - margin, 0, valid_height - 1);
-  return y * valid_width + x;
-}
-
 int max_stack_levels(const Exemplar& exemplar, int radius) {
   const int shorter = std::min(exemplar.width(), exemplar.height_px());
   int levels = 1;
@@ -31,8 +25,7 @@ StackLevel build_stack_level(const Exemplar& exemplar, int level, int radius) {
   out.valid_width = out.width - 2 * out.margin;
   out.valid_height = out.height - 2 * out.margin;
   const int edge = 2 * radius + 1;
-  out.row_stride = (edge * kFeatureChannels + 3) / 4 * 4;
-  out.dim = edge * out.row_stride;
+  out.row_reach = (edge * kFeatureChannels + 7) / 8 * 8;
   out.centres.resize(out.centre_count());
   for (std::size_t i = 0; i < out.centres.size(); ++i)
     out.centres[i] = {out.margin + static_cast<int>(i) % out.valid_width,
@@ -56,8 +49,7 @@ StackLevel build_stack_level(const Exemplar& exemplar, int level, int radius) {
   out.sample_pitch = phase_width * kFeatureChannels;
   const std::size_t phase_size = static_cast<std::size_t>(out.sample_pitch) * phase_height;
   out.samples.assign(
-      phase_size * static_cast<std::size_t>(s * s) + static_cast<std::size_t>(out.row_stride),
-      0.0f);
+      phase_size * static_cast<std::size_t>(s * s) + static_cast<std::size_t>(out.row_reach), 0.0f);
   for (int py = 0; py < s; ++py)
     for (int px = 0; px < s; ++px) {
       float* phase = &out.samples[phase_size * static_cast<std::size_t>(py * s + px)];

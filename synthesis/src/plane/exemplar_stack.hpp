@@ -3,6 +3,7 @@
 // resolution, level l is blurred to the detail a 2^l-coarser output can show, and its
 // neighbourhoods sample the exemplar 2^l texels apart. Coordinates stay in exemplar texels.
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -15,25 +16,23 @@ namespace texgen::synthesis::plane {
 inline constexpr int kFeatureChannels = 3;
 
 /// One stack level and its neighbourhoods. A neighbourhood is `edge` rows of `edge` RGB
-/// samples `spacing` texels apart; its vector is those rows, each padded with zeros to
-/// `row_stride` floats. The rows are not stored per neighbourhood (at the finest level of a
-/// 128^2 exemplar that is 10 MB, read at random): `samples` holds the exemplar split by
-/// phase (x mod spacing, y mod spacing) so that the samples of one row are contiguous, and
-/// a neighbourhood is an offset into it plus `sample_pitch` floats per row. Rows read
-/// row_stride floats; the floats past edge * 3 belong to the next samples and must be
-/// masked off.
+/// samples `spacing` texels apart. The rows are not stored per neighbourhood (at the finest
+/// level of a 128^2 exemplar that is 10 MB, read at random): `samples` holds the exemplar
+/// split by phase (x mod spacing, y mod spacing) so that the samples of one row are
+/// contiguous, and a neighbourhood is an offset into it plus `sample_pitch` floats per row.
+/// Reads of a row cover `row_reach` floats; those past edge * 3 belong to the next samples
+/// and must be masked off.
 struct StackLevel {
   int spacing = 1;                        ///< exemplar texels between neighbourhood samples (2^l)
   int width = 0, height = 0;              ///< exemplar size
   int radius = 3;                         ///< neighbourhood half-width in samples
   int margin = 3;                         ///< radius * spacing: first valid centre
   int valid_width = 0, valid_height = 0;  ///< valid centres per row / column
-  int row_stride = 0;         ///< floats per neighbourhood row: edge * 3 rounded up to 4
-  int dim = 0;                ///< floats per neighbourhood vector: edge * row_stride
+  int row_reach = 0;          ///< floats a read of a row covers: edge * 3 rounded up to 8
   std::vector<float> color;   ///< width * height * 3, this level's blurred exemplar
   std::vector<float> color4;  ///< the same, 4 floats per texel (the fourth is 0)
   /// Per phase, the level's exemplar subsampled by `spacing` with `radius` clamped samples
-  /// of border on every side (and row_stride spare floats at the end).
+  /// of border on every side (and row_reach spare floats at the end).
   std::vector<float> samples;
   int sample_pitch = 0;      ///< floats from one row of `samples` to the next
   std::vector<int> rows_at;  ///< offset in `samples` of every neighbourhood's first row
@@ -48,7 +47,11 @@ struct StackLevel {
   glm::ivec2 centre(int i) const { return centres[static_cast<std::size_t>(i)]; }
   std::vector<glm::ivec2> centres;  ///< exemplar texel of every centre index
   /// Centre index of an exemplar texel, clamped into the valid range.
-  int index(glm::ivec2 texel) const;
+  int index(glm::ivec2 texel) const {
+    const int x = std::clamp(texel.x - margin, 0, valid_width - 1);
+    const int y = std::clamp(texel.y - margin, 0, valid_height - 1);
+    return y * valid_width + x;
+  }
   const float* texel_color(glm::ivec2 texel) const {
     return &color[(static_cast<std::size_t>(texel.y) * width + texel.x) * kFeatureChannels];
   }

@@ -4,6 +4,9 @@
 
 #include <cstdint>
 
+#include <vector>
+
+#include "copy_regions.hpp"
 #include "exemplar_stack.hpp"
 #include "level_grid.hpp"
 
@@ -20,8 +23,19 @@ struct SearchControls {
   double copy_weight = 1.0;  ///< scale of that cost, in neighbourhood spreads
 };
 
+/// Scratch memory one pass leaves to the next (no allocation, page faults or zeroing per
+/// pass); what it holds between passes means nothing.
+struct SearchBuffers {
+  std::vector<float> mosaic;   ///< the mosaic's colours, padded (see search.cpp)
+  std::vector<float> penalty;  ///< occurrence penalty of every centre index
+  std::vector<int> nearest;    ///< the pass's result, swapped into the grid
+  std::vector<float> cost;     ///< likewise
+  CopyRegions regions;
+};
+
 /// Reads grid.coord and grid.nearest, writes grid.nearest and grid.cost. Deterministic at
 /// any thread count (every position reads the previous pass only).
-void search_pass(const StackLevel& level, LevelGrid& grid, const SearchControls& controls);
+void search_pass(const StackLevel& level, LevelGrid& grid, const SearchControls& controls,
+                 SearchBuffers& buffers);
 
 }  // namespace texgen::synthesis::plane

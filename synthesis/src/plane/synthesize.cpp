@@ -96,6 +96,8 @@ PlaneSynthesis synthesize_plane(const Exemplar& exemplar, const PlaneOptions& op
   result.report.level_iterations.resize(static_cast<std::size_t>(levels));
 
   plane::LevelGrid grid;
+  plane::SearchBuffers search_buffers;
+  plane::VoteBuffers vote_buffers;
   for (int level = levels - 1; level >= 0; --level) {
     const plane::StackLevel stack = plane::build_stack_level(exemplar, level, radius);
     const int width = level_size(options.width, level), height = level_size(options.height, level);
@@ -118,8 +120,8 @@ PlaneSynthesis synthesize_plane(const Exemplar& exemplar, const PlaneOptions& op
       const double cap = options.max_copy_area / static_cast<double>(1 << (2 * level));
       search.max_copy_area = cap >= 16.0 ? cap : 0.0;
       search.copy_weight = options.copy_weight;
-      plane::search_pass(stack, grid, search);
-      plane::vote_pass(stack, grid);
+      plane::search_pass(stack, grid, search, search_buffers);
+      plane::vote_pass(stack, grid, vote_buffers);
       progress.advance(1);
     }
     result.report.level_width[static_cast<std::size_t>(level)] = width;

@@ -9,13 +9,13 @@
 
 namespace texgen::synthesis::plane {
 
-void vote_pass(const StackLevel& level, LevelGrid& grid) {
+void vote_pass(const StackLevel& level, LevelGrid& grid, VoteBuffers& buffers) {
   const int r = level.radius, edge = 2 * r + 1, s = level.spacing;
   // The centres of the nearest neighbourhoods, with r positions of periodic border on every
   // side (no wrap in the loop below).
   const int padded_width = grid.width + 2 * r, padded_height = grid.height + 2 * r;
-  std::vector<glm::ivec2> centre(static_cast<std::size_t>(padded_width) *
-                                 static_cast<std::size_t>(padded_height));
+  std::vector<glm::ivec2>& centre = buffers.centres;
+  centre.resize(static_cast<std::size_t>(padded_width) * static_cast<std::size_t>(padded_height));
   tbb::parallel_for(
       tbb::blocked_range<int>(0, padded_height), [&](const tbb::blocked_range<int>& rows) {
         for (int y = rows.begin(); y < rows.end(); ++y)
@@ -23,7 +23,8 @@ void vote_pass(const StackLevel& level, LevelGrid& grid) {
             centre[static_cast<std::size_t>(y) * static_cast<std::size_t>(padded_width) +
                    static_cast<std::size_t>(x)] = level.centre(grid.nearest[grid.at(x - r, y - r)]);
       });
-  std::vector<glm::ivec2> next(grid.size());
+  std::vector<glm::ivec2>& next = buffers.coord;
+  next.resize(grid.size());
   tbb::parallel_for(
       tbb::blocked_range<int>(0, grid.height), [&](const tbb::blocked_range<int>& rows) {
         const std::size_t count = static_cast<std::size_t>(edge * edge);
@@ -64,7 +65,7 @@ void vote_pass(const StackLevel& level, LevelGrid& grid) {
           }
         }
       });
-  grid.coord = std::move(next);
+  grid.coord.swap(next);
 }
 
 }  // namespace texgen::synthesis::plane

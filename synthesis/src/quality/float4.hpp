@@ -1,8 +1,8 @@
 #pragma once
 /// \file
-/// Internal: four floats in one SIMD register (GCC/Clang vector extension; SSE2 on x86-64,
-/// NEON on ARM, scalar code elsewhere). Element-wise IEEE operations, so results are the same
-/// bits on every target.
+/// Internal: four (or eight) floats in one SIMD register (GCC/Clang vector extension; SSE2 on
+/// x86-64, NEON on ARM, scalar code elsewhere; eight are two registers where AVX is off).
+/// Element-wise IEEE operations, so results are the same bits on every target.
 
 #include <cstdint>
 #include <cstring>
@@ -11,6 +11,15 @@ namespace texgen::synthesis::detail {
 
 typedef float Float4 __attribute__((vector_size(16)));
 typedef int Int4 __attribute__((vector_size(16)));  ///< lane masks of Float4 comparisons
+
+typedef float Float8 __attribute__((vector_size(32)));
+typedef int Int8 __attribute__((vector_size(32)));  ///< lane masks of Float8 comparisons
+
+/// Eight floats from p (by reference: a Float8 passed by value would change the ABI between
+/// functions built with and without AVX).
+inline void load8(Float8& v, const float* p) {
+  std::memcpy(&v, p, sizeof v);
+}
 
 inline Float4 load4(const float* p) {
   Float4 v;
