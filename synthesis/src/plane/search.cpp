@@ -58,13 +58,13 @@ struct Pass {
   std::vector<float>& next_cost;
 };
 
-/// Squared distance between the `rows` rows at `a` and `b`, stopping once it reaches
-/// `bound` (checked per row). A row is `whole` Float8s and one more whose lanes outside
-/// `tail` are ignored. Per row, lane sums of the Float8s in order, then the two halves, then
-/// (0 + 1) + (2 + 3).
+/// Squared distance between the `rows` rows at `a` and `b`. A row is `whole` Float8s and one
+/// more whose lanes outside `tail` are ignored. Per row, lane sums of the Float8s in order,
+/// then the two halves, then (0 + 1) + (2 + 3); then the rows in order. No early exit: a
+/// bound checked per row cost more in mispredicted branches than the rows it saved.
 [[gnu::always_inline]] inline float distance(const float* a, int a_pitch, const float* b,
                                              int b_pitch, int rows, int whole,
-                                             const detail::Int8& tail, float bound) {
+                                             const detail::Int8& tail) {
   float sum = 0.0f;
   for (int r = 0; r < rows; ++r, a += a_pitch, b += b_pitch) {
     detail::Float8 acc{}, u, v;
@@ -83,21 +83,21 @@ struct Pass {
     const detail::Float4 half = __builtin_shufflevector(acc, acc, 0, 1, 2, 3) +
                                 __builtin_shufflevector(acc, acc, 4, 5, 6, 7);
     sum += detail::horizontal_sum(half);
-    if (sum >= bound) return sum;
   }
   return sum;
 }
 
-/// Searches rows [begin, end) of the grid. Built for AVX2 and for the base instruction set
-/// (chosen at run time); both do the same IEEE operations in the same order.
-__attribute__((target_clones("avx2", "default"), flatten)) void search_rows(const Pass& pass,
-                                                                            int begin, int end) {
+/// Searches rows [begin, end) of the grid for neighbourhoods of edge kEdge (0: any, read
+/// from the level; a fixed edge lets the compiler unroll the distance).
+template <int kEdge>
+[[gnu::always_inline]] inline void search_rows_of(const Pass& pass, int begin, int end) {
   const StackLevel& level = pass.level;
   const LevelGrid& grid = pass.grid;
   const SearchControls& controls = pass.controls;
   const std::vector<int>& previous = grid.nearest;
   const CopyRegions& regions = pass.regions;
-  const int edge = 2 * level.radius + 1, row_floats = edge * kFeatureChannels;
+  const int edge = kEdge > 0 ? kEdge : 2 * level.radius + 1;
+  const int row_floats = edge * kFeatureChannels;
   const int whole = row_floats / 8;
   detail::Int8 tail{};
   for (int k = 0; k < row_floats % 8; ++k) tail[k] = -1;
@@ -142,8 +142,8 @@ __attribute__((target_clones("avx2", "default"), flatten)) void search_rows(cons
         if (tried_count < 24) tried[tried_count++] = i;
         const float extra = pass.penalty[static_cast<std::size_t>(i)] + region_cost(i);
         if (extra >= best_total) return;
-        const float d = distance(query, pass.image.pitch, level.rows(i), level.sample_pitch, edge,
-                                 whole, tail, best_total - extra);
+        const float d =
+            distance(query, pass.image.pitch, level.rows(i), level.sample_pitch, edge, whole, tail);
         if (d + extra < best_total) {
           best_total = d + extra;
           best_cost = d;
@@ -169,6 +169,17 @@ __attribute__((target_clones("avx2", "default"), flatten)) void search_rows(cons
       pass.next[q] = best;
       pass.next_cost[q] = best_cost;
     }
+  }
+}
+
+/// Built for AVX2 and for the base instruction set (chosen at run time); both do the same
+/// IEEE operations in the same order.
+__attribute__((target_clones("avx2", "default"), flatten)) void search_rows(const Pass& pass,
+                                                                            int begin, int end) {
+  if (pass.level.radius == 3) {
+    search_rows_of<7>(pass, begin, end);
+  } else {
+    search_rows_of<0>(pass, begin, end);
   }
 }
 
