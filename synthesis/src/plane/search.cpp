@@ -45,6 +45,12 @@ Mosaic mosaic(const StackLevel& level, const LevelGrid& grid, std::vector<float>
 /// The four grid neighbours.
 constexpr glm::ivec2 kSteps[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
 
+/// Random-search steps (radius halving from half the exemplar: 14 reach 16384 texels) and
+/// uniform random candidates at most; candidates per position at most.
+constexpr int kMaxSteps = 14;
+constexpr int kMaxRandomSamples = 8;
+constexpr int kMaxCandidates = 6 + kMaxRandomSamples + kMaxSteps;
+
 /// What one pass reads, and where it writes.
 struct Pass {
   const StackLevel& level;
@@ -59,13 +65,13 @@ struct Pass {
 };
 
 /// Squared distance between the `rows` rows at `a` and `b`. A row is `whole` Float8s and one
-/// more whose lanes outside `tail` are ignored. Per row, lane sums of the Float8s in order,
-/// then the two halves, then (0 + 1) + (2 + 3); then the rows in order. No early exit: a
+/// more whose lanes outside `tail` are ignored. Lane sums of each row's Float8s in order, of
+/// the rows in order, then of the two halves, then (0 + 1) + (2 + 3). No early exit: a
 /// bound checked per row cost more in mispredicted branches than the rows it saved.
 [[gnu::always_inline]] inline float distance(const float* a, int a_pitch, const float* b,
                                              int b_pitch, int rows, int whole,
                                              const detail::Int8& tail) {
-  float sum = 0.0f;
+  detail::Float8 sum{};
   for (int r = 0; r < rows; ++r, a += a_pitch, b += b_pitch) {
     detail::Float8 acc{}, u, v;
     int j = 0;
@@ -80,11 +86,11 @@ struct Pass {
     const detail::Float8 d =
         reinterpret_cast<detail::Float8>(reinterpret_cast<detail::Int8>(u - v) & tail);
     acc += d * d;
-    const detail::Float4 half = __builtin_shufflevector(acc, acc, 0, 1, 2, 3) +
-                                __builtin_shufflevector(acc, acc, 4, 5, 6, 7);
-    sum += detail::horizontal_sum(half);
+    sum += acc;
   }
-  return sum;
+  const detail::Float4 half =
+      __builtin_shufflevector(sum, sum, 0, 1, 2, 3) + __builtin_shufflevector(sum, sum, 4, 5, 6, 7);
+  return detail::horizontal_sum(half);
 }
 
 /// Searches rows [begin, end) of the grid for neighbourhoods of edge kEdge (0: any, read
@@ -103,6 +109,12 @@ template <int kEdge>
   for (int k = 0; k < row_floats % 8; ++k) tail[k] = -1;
   const int centres = static_cast<int>(level.centre_count());
   const int s = level.spacing;
+  const int random_samples = std::min(controls.random_samples, kMaxRandomSamples);
+  int radii[kMaxSteps];
+  int steps = 0;
+  for (int radius = std::max(level.valid_width, level.valid_height) / 2;
+       radius >= 1 && steps < kMaxSteps; radius /= 2)
+    radii[steps++] = radius;
   for (int y = begin; y < end; ++y) {
     for (int x = 0; x < grid.width; ++x) {
       const float* query = pass.image.rows(x, y);
@@ -134,37 +146,69 @@ template <int kEdge>
         const float over = static_cast<float>(largest) / pass.copy_area - 1.0f;
         return over > 0.0f ? pass.copy_scale * over : 0.0f;
       };
-      int tried[24];
+      // Every candidate is tried once, in this order: the first strictly lowest total
+      // wins. The distances of candidates known in advance are computed together (they are
+      // independent: no chain of dependent loads and branches through them).
+      int tried[kMaxCandidates];
+      float tried_extra[kMaxCandidates], tried_distance[kMaxCandidates];
       int tried_count = 0;
-      const auto consider = [&](int i) {
+      const auto seen = [&](int i) {
         for (int t = 0; t < tried_count; ++t)
-          if (tried[t] == i) return;
-        if (tried_count < 24) tried[tried_count++] = i;
-        const float extra = pass.penalty[static_cast<std::size_t>(i)] + region_cost(i);
-        if (extra >= best_total) return;
-        const float d =
+          if (tried[t] == i) return true;
+        return false;
+      };
+      const auto add = [&](int i) {
+        if (seen(i)) return;
+        tried[tried_count] = i;
+        tried_extra[tried_count] = pass.penalty[static_cast<std::size_t>(i)] + region_cost(i);
+        tried_distance[tried_count] =
             distance(query, pass.image.pitch, level.rows(i), level.sample_pitch, edge, whole, tail);
-        if (d + extra < best_total) {
+        ++tried_count;
+      };
+      const auto decide = [&](int t) {
+        const float extra = tried_extra[t], d = tried_distance[t];
+        if (extra < best_total && d + extra < best_total) {
           best_total = d + extra;
           best_cost = d;
-          best = i;
+          best = tried[t];
         }
       };
-      consider(previous[q]);
-      consider(level.index(grid.coord[q]));
+      add(previous[q]);
+      add(level.index(grid.coord[q]));
       for (const int i : propagated)
-        if (i >= 0) consider(i);
+        if (i >= 0) add(i);
       std::uint64_t sample = 0;
-      for (int k = 0; k < controls.random_samples; ++k)
-        consider(pick(mix(controls.seed, controls.stream, q * 64 + sample++), centres));
-      // Random search around the best, radius halving (PatchMatch).
-      for (int radius = std::max(level.valid_width, level.valid_height) / 2; radius >= 1;
-           radius /= 2) {
-        const glm::ivec2 c = level.centre(best);
+      for (int k = 0; k < random_samples; ++k)
+        add(pick(mix(controls.seed, controls.stream, q * 64 + sample++), centres));
+      for (int t = 0; t < tried_count; ++t) decide(t);
+
+      // Random search around the best, radius halving (PatchMatch): each step looks around
+      // the best so far. Computed ahead as if the best stayed what it is now (it mostly
+      // does); from a step that changes it on, the steps are redone around the new best.
+      glm::ivec2 offset[kMaxSteps];
+      for (int k = 0; k < steps; ++k) {
+        const int radius = radii[k];
         const std::uint64_t h = mix(controls.seed, controls.stream, q * 64 + sample++);
-        const glm::ivec2 t{c.x + pick(h, 2 * radius + 1) - radius,
-                           c.y + pick(h >> 20, 2 * radius + 1) - radius};
-        consider(level.index(t));
+        offset[k] = {pick(h, 2 * radius + 1) - radius, pick(h >> 20, 2 * radius + 1) - radius};
+      }
+      const int guess = best;
+      const int ahead = tried_count;
+      for (int k = 0; k < steps; ++k) add(level.index(level.centre(guess) + offset[k]));
+      int next_ahead = ahead;
+      const int ahead_end = tried_count;
+      tried_count = ahead;
+      for (int k = 0; k < steps; ++k) {
+        const int i = level.index(level.centre(best) + offset[k]);
+        if (best == guess) {
+          // As computed ahead: i is tried[next_ahead] unless it was seen before.
+          if (next_ahead < ahead_end && tried[next_ahead] == i) {
+            tried_count = ++next_ahead;
+            decide(tried_count - 1);
+          }
+        } else if (!seen(i)) {
+          add(i);
+          decide(tried_count - 1);
+        }
       }
       pass.next[q] = best;
       pass.next_cost[q] = best_cost;
