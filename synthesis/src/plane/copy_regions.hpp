@@ -12,6 +12,7 @@ namespace texgen::synthesis::plane {
 struct CopyRegions {
   std::vector<int> region;  ///< region id of every position
   std::vector<int> size;    ///< positions in each region
+  std::vector<int> parent;  ///< scratch: the union-find links
 };
 
 /// Regions of grid.nearest (periodic: runs continue across the edges), into `out` (its

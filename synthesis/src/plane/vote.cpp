@@ -1,5 +1,6 @@
 #include "vote.hpp"
 
+#include <cstring>
 #include <limits>
 
 #include <tbb/blocked_range.h>
@@ -8,64 +9,123 @@
 #include "quality/float4.hpp"
 
 namespace texgen::synthesis::plane {
+namespace {
+
+/// Most votes per texel (edge 15), rounded up to whole Float8s.
+constexpr int kMaxVotes = (15 * 15 + 7) / 8 * 8;
+
+/// What one vote reads, and where it writes.
+struct Vote {
+  const StackLevel& level;
+  const LevelGrid& grid;
+  /// Exemplar texel index (y * width + x) of every nearest centre, padded by the radius on
+  /// every side.
+  const std::vector<int>& centre;
+  int padded_width = 0;
+  std::vector<glm::ivec2>& next;
+};
+
+/// Votes rows [begin, end) for neighbourhoods of edge kEdge (0: any, read from the level).
+template <int kEdge>
+[[gnu::always_inline]] inline void vote_rows_of(const Vote& vote, int begin, int end) {
+  const StackLevel& level = vote.level;
+  const int edge = kEdge > 0 ? kEdge : 2 * level.radius + 1, r = edge / 2, s = level.spacing;
+  const int count = edge * edge, vectors = (count + 7) / 8;
+  // Vote i comes from the neighbourhood centred at (x - dx, y - dy), which covers this texel
+  // at offset (dx, dy): texel index centre + step[i], at centre[(y - dy + r) * padded_width +
+  // x + r - dx] + shift[i] in the padded centres.
+  int step[kMaxVotes], shift[kMaxVotes];
+  for (int dy = -r, i = 0; dy <= r; ++dy)
+    for (int dx = -r; dx <= r; ++dx, ++i) {
+      step[i] = s * (dy * level.width + dx);
+      shift[i] = (r - dy) * vote.padded_width + r - dx;
+    }
+  int votes[kMaxVotes];
+  // The votes' colours, one array per channel (eight votes per Float8 below); the spare
+  // votes past `count` are at infinite distance.
+  alignas(32) float red[kMaxVotes], green[kMaxVotes], blue[kMaxVotes];
+  for (int i = count; i < vectors * 8; ++i)
+    red[i] = green[i] = blue[i] = std::numeric_limits<float>::max();
+  const detail::Float4 votes_count = {static_cast<float>(count), static_cast<float>(count),
+                                      static_cast<float>(count), static_cast<float>(count)};
+  for (int y = begin; y < end; ++y) {
+    for (int x = 0; x < vote.grid.width; ++x) {
+      const int* centre =
+          &vote.centre[static_cast<std::size_t>(y) * static_cast<std::size_t>(vote.padded_width) +
+                       static_cast<std::size_t>(x)];
+      detail::Float4 mean{0.0f, 0.0f, 0.0f, 0.0f};
+      for (int i = 0; i < count; ++i) {
+        const int v = centre[shift[i]] + step[i];
+        votes[i] = v;
+        const float* rgb = &level.color4[static_cast<std::size_t>(v) * 4];
+        mean += detail::load4(rgb);
+        red[i] = rgb[0];
+        green[i] = rgb[1];
+        blue[i] = rgb[2];
+      }
+      mean /= votes_count;
+      // The first vote whose colour is closest to the mean: the distances eight at a time,
+      // their least, then the first vote at it.
+      const detail::Float8 mr = mean[0] - detail::Float8{}, mg = mean[1] - detail::Float8{},
+                           mb = mean[2] - detail::Float8{};
+      alignas(32) float distance[kMaxVotes];
+      detail::Float8 least = std::numeric_limits<float>::max() - detail::Float8{};
+      for (int k = 0; k < vectors; ++k) {
+        detail::Float8 cr, cg, cb;
+        detail::load8(cr, red + 8 * k);
+        detail::load8(cg, green + 8 * k);
+        detail::load8(cb, blue + 8 * k);
+        const detail::Float8 dr = cr - mr, dg = cg - mg, db = cb - mb;
+        const detail::Float8 d = (dr * dr + dg * dg) + db * db;
+        std::memcpy(distance + 8 * k, &d, sizeof d);
+        least = d < least ? d : least;
+      }
+      float lowest = least[0];
+      for (int k = 1; k < 8; ++k) lowest = least[k] < lowest ? least[k] : lowest;
+      int chosen = 0;
+      while (distance[chosen] != lowest) ++chosen;
+      vote.next[vote.grid.at(x, y)] = {votes[chosen] % level.width, votes[chosen] / level.width};
+    }
+  }
+}
+
+/// Built for AVX2 and for the base instruction set (chosen at run time); both do the same
+/// IEEE operations in the same order.
+__attribute__((target_clones("avx2", "default"), flatten)) void vote_rows(const Vote& vote,
+                                                                          int begin, int end) {
+  if (vote.level.radius == 3) {
+    vote_rows_of<7>(vote, begin, end);
+  } else {
+    vote_rows_of<0>(vote, begin, end);
+  }
+}
+
+}  // namespace
 
 void vote_pass(const StackLevel& level, LevelGrid& grid, VoteBuffers& buffers) {
-  const int r = level.radius, edge = 2 * r + 1, s = level.spacing;
+  const int r = level.radius;
   // The centres of the nearest neighbourhoods, with r positions of periodic border on every
   // side (no wrap in the loop below).
   const int padded_width = grid.width + 2 * r, padded_height = grid.height + 2 * r;
-  std::vector<glm::ivec2>& centre = buffers.centres;
+  std::vector<int>& centre = buffers.centres;
   centre.resize(static_cast<std::size_t>(padded_width) * static_cast<std::size_t>(padded_height));
+  const auto texel_index = [&](int i) {
+    const glm::ivec2 c = level.centre(i);
+    return c.y * level.width + c.x;
+  };
   tbb::parallel_for(
       tbb::blocked_range<int>(0, padded_height), [&](const tbb::blocked_range<int>& rows) {
         for (int y = rows.begin(); y < rows.end(); ++y)
           for (int x = 0; x < padded_width; ++x)
             centre[static_cast<std::size_t>(y) * static_cast<std::size_t>(padded_width) +
-                   static_cast<std::size_t>(x)] = level.centre(grid.nearest[grid.at(x - r, y - r)]);
+                   static_cast<std::size_t>(x)] = texel_index(grid.nearest[grid.at(x - r, y - r)]);
       });
-  std::vector<glm::ivec2>& next = buffers.coord;
-  next.resize(grid.size());
+  buffers.coord.resize(grid.size());
+  const Vote vote{level, grid, centre, padded_width, buffers.coord};
   tbb::parallel_for(
-      tbb::blocked_range<int>(0, grid.height), [&](const tbb::blocked_range<int>& rows) {
-        const std::size_t count = static_cast<std::size_t>(edge * edge);
-        std::vector<glm::ivec2> votes(count);
-        std::vector<detail::Float4> colors(count);
-        const detail::Float4 n = {1.0f, 1.0f, 1.0f, 1.0f};
-        const detail::Float4 votes_count = static_cast<float>(count) * n;
-        for (int y = rows.begin(); y < rows.end(); ++y) {
-          for (int x = 0; x < grid.width; ++x) {
-            detail::Float4 mean{0.0f, 0.0f, 0.0f, 0.0f};
-            std::size_t i = 0;
-            for (int dy = -r; dy <= r; ++dy) {
-              // The neighbourhood centred at (x - dx, y - dy) covers this texel at offset (dx,
-              // dy).
-              const glm::ivec2* row = &centre[static_cast<std::size_t>(y - dy + r) *
-                                                  static_cast<std::size_t>(padded_width) +
-                                              static_cast<std::size_t>(x + r)];
-              for (int dx = -r; dx <= r; ++dx, ++i) {
-                const glm::ivec2 v = row[-dx] + s * glm::ivec2(dx, dy);
-                votes[i] = v;
-                colors[i] = detail::load4(level.texel_color4(v));
-                mean += colors[i];
-              }
-            }
-            mean /= votes_count;
-            float best = std::numeric_limits<float>::max();
-            glm::ivec2 chosen = votes[0];
-            for (i = 0; i < count; ++i) {
-              const detail::Float4 d = colors[i] - mean;
-              const detail::Float4 d2 = d * d;
-              const float distance = (d2[0] + d2[1]) + d2[2];
-              if (distance < best) {
-                best = distance;
-                chosen = votes[i];
-              }
-            }
-            next[grid.at(x, y)] = chosen;
-          }
-        }
-      });
-  grid.coord.swap(next);
+      tbb::blocked_range<int>(0, grid.height),
+      [&](const tbb::blocked_range<int>& rows) { vote_rows(vote, rows.begin(), rows.end()); });
+  grid.coord.swap(buffers.coord);
 }
 
 }  // namespace texgen::synthesis::plane

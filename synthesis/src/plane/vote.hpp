@@ -12,8 +12,8 @@ namespace texgen::synthesis::plane {
 
 /// Scratch memory one vote leaves to the next.
 struct VoteBuffers {
-  std::vector<glm::ivec2> centres;  ///< centres of the nearest neighbourhoods, padded
-  std::vector<glm::ivec2> coord;    ///< the vote's result, swapped into the grid
+  std::vector<int> centres;       ///< texel indices of the nearest neighbourhoods' centres, padded
+  std::vector<glm::ivec2> coord;  ///< the vote's result, swapped into the grid
 };
 
 /// Rewrites grid.coord from grid.nearest. Deterministic at any thread count.
