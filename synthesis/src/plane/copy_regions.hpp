@@ -12,9 +12,11 @@ namespace texgen::synthesis::plane {
 struct CopyRegions {
   std::vector<int> region;  ///< region id of every position
   std::vector<int> size;    ///< positions in each region
+  std::vector<int> parent;  ///< scratch: the union-find links
 };
 
-/// Regions of grid.nearest (periodic: runs continue across the edges).
-CopyRegions copy_regions(const StackLevel& level, const LevelGrid& grid);
+/// Regions of grid.nearest (periodic: runs continue across the edges), into `out` (its
+/// vectors are reused). A region's id is its lowest position index.
+void copy_regions(const StackLevel& level, const LevelGrid& grid, CopyRegions& out);
 
 }  // namespace texgen::synthesis::plane

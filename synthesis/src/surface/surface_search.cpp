@@ -8,10 +8,27 @@
 #include <tbb/parallel_for.h>
 
 #include "plane/level_grid.hpp"
-#include "plane/neighbourhood_distance.hpp"
 
 namespace texgen::synthesis::surface {
 namespace {
+
+/// Squared distance between a gathered neighbourhood (edge rows of edge RGB samples,
+/// contiguous) and exemplar neighbourhood `i`, stopping once a row takes it past `bound`.
+float distance_to(const plane::StackLevel& level, const float* query, int i, float bound) {
+  const int edge = 2 * level.radius + 1, row = edge * plane::kFeatureChannels;
+  const float* c = level.rows(i);
+  float sum = 0.0f;
+  for (int r = 0; r < edge; ++r, query += row, c += level.sample_pitch) {
+    float acc = 0.0f;
+    for (int j = 0; j < row; ++j) {
+      const float d = query[j] - c[j];
+      acc += d * d;
+    }
+    sum += acc;
+    if (sum >= bound) return sum;
+  }
+  return sum;
+}
 
 bool inside_valid(const plane::StackLevel& level, glm::ivec2 c) {
   return c.x >= level.margin && c.y >= level.margin && c.x < level.margin + level.valid_width &&
@@ -27,7 +44,7 @@ void gather_neighbourhood(const plane::StackLevel& level, const NeighbourhoodTab
   const float max_x = static_cast<float>(level.width - 1);
   const float max_y = static_cast<float>(level.height - 1);
   for (int row = 0; row < edge; ++row) {
-    float* o = out + row * level.row_stride;
+    float* o = out + row * edge * plane::kFeatureChannels;
     for (int col = 0; col < edge; ++col) {
       const std::size_t s = base + static_cast<std::size_t>(row * edge + col);
       const glm::ivec2 c = coord[static_cast<std::size_t>(tables.sample_vertex[s])];
@@ -63,7 +80,7 @@ void surface_search_pass(const plane::StackLevel& level, const NeighbourhoodTabl
   const std::vector<glm::ivec2> previous = coord;
   cost.assign(static_cast<std::size_t>(n), 0.0f);
   tbb::parallel_for(tbb::blocked_range<int>(0, n, 64), [&](const tbb::blocked_range<int>& range) {
-    std::vector<float> query(static_cast<std::size_t>(level.dim), 0.0f);
+    std::vector<float> query(static_cast<std::size_t>(edge * edge * plane::kFeatureChannels));
     for (int v = range.begin(); v < range.end(); ++v) {
       const auto vi = static_cast<std::size_t>(v);
       gather_neighbourhood(level, tables, previous, v, query.data());
@@ -81,8 +98,7 @@ void surface_search_pass(const plane::StackLevel& level, const NeighbourhoodTabl
         const float over = (others + 1.0f) / expected - 1.0f;
         const float extra = over > 0.0f ? scale * over : 0.0f;
         if (extra >= best_total) return;
-        const float d = plane::neighbourhood_distance(query.data(), level.vector(i), edge,
-                                                      level.row_stride, best_total - extra);
+        const float d = distance_to(level, query.data(), i, best_total - extra);
         if (d + extra < best_total) {
           best_total = d + extra;
           best_cost = d;

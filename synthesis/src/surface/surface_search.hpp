@@ -19,8 +19,9 @@ struct SurfaceSearchControls {
   double occurrence_weight = 1.0;  ///< 0 = no penalty
 };
 
-/// The neighbourhood of vertex `v` under coordinates `coord` into `out` (the stack level's
-/// vector layout), colours bilinear in the level's blurred exemplar, clamped to its edges.
+/// The neighbourhood of vertex `v` under coordinates `coord` into `out` (edge rows of edge
+/// RGB samples, contiguous), colours bilinear in the level's blurred exemplar, clamped to its
+/// edges.
 void gather_neighbourhood(const plane::StackLevel& level, const NeighbourhoodTables& tables,
                           const std::vector<glm::ivec2>& coord, int v, float* out);
 
