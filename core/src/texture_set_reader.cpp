@@ -10,7 +10,9 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "texgen/core/contained_path.hpp"
 #include "texgen/core/error.hpp"
+#include "texgen/core/memory_budget.hpp"
 
 namespace texgen::core {
 
@@ -55,6 +57,14 @@ struct MapPixels {
   std::vector<float> values;
 };
 
+/// `text` with control characters shown as '?', so a message stays on one line.
+std::string printable(std::string text) {
+  for (char& c : text) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  }
+  return text;
+}
+
 fs::path map_path(const nlohmann::json& manifest, const fs::path& manifest_path,
                   const char* which) {
   const nlohmann::json& files = manifest["files"];
@@ -62,7 +72,14 @@ fs::path map_path(const nlohmann::json& manifest, const fs::path& manifest_path,
     throw Error(manifest_path.string(),
                 std::string("the manifest's \"files\" has no \"") + which + "\" file name");
   }
-  const fs::path path = manifest_path.parent_path() / files[which].get<std::string>();
+  const std::string file_name = files[which].get<std::string>();
+  if (!stays_inside_folder(file_name)) {
+    throw Error(manifest_path.string(), std::string("the ") + which + " map '" +
+                                            printable(file_name) +
+                                            "' is outside the manifest's folder; a set's maps "
+                                            "must be files beside its manifest");
+  }
+  const fs::path path = manifest_path.parent_path() / file_name;
   std::error_code error;
   if (!fs::is_regular_file(path, error)) {
     throw Error(path.string(), std::string("the ") + which + " map listed in " +
@@ -98,6 +115,7 @@ MapPixels read_map(const fs::path& path, const char* which, int min_channels, in
   if (spec.width <= 0 || spec.height <= 0) {
     throw Error(path.string(), std::string("the ") + which + " map is empty");
   }
+  require_image_memory(path.string(), spec.width, spec.height, spec.depth, spec.nchannels);
   MapPixels map{spec.width, spec.height, spec.nchannels, {}};
   map.values.resize(static_cast<std::size_t>(map.width) * static_cast<std::size_t>(map.height) *
                     static_cast<std::size_t>(map.channels));

@@ -111,6 +111,23 @@ TEST(TextureSetReader, ManifestWithoutAMapEntryIsRefused) {
   EXPECT_NE(error_of(folder.path() / "wave.json").find("\"height\""), std::string::npos);
 }
 
+TEST(TextureSetReader, MapNamesOutsideTheManifestsFolderAreRefusedNamingThem) {
+  TemporaryFolder folder;
+  std::filesystem::create_directories(folder.path() / "set");
+  write_texture_set(wave_set("wave"), folder.path() / "set");
+  std::filesystem::copy_file(folder.path() / "set" / "wave_height.png", folder.path() / "x.png");
+  const nlohmann::json original =
+      nlohmann::json::parse(std::ifstream(folder.path() / "set" / "wave.json"));
+  for (const std::string name : {"../x.png", "/etc/passwd", "maps/../../x.png"}) {
+    nlohmann::json manifest = original;
+    manifest["files"]["height"] = name;
+    write_json(folder.path() / "set" / "wave.json", manifest);
+    const std::string message = error_of(folder.path() / "set");
+    EXPECT_NE(message.find("'" + name + "'"), std::string::npos) << message;
+    EXPECT_NE(message.find("outside"), std::string::npos) << message;
+  }
+}
+
 TEST(TextureSetReader, WrongChannelCountsAreRefused) {
   TemporaryFolder folder;
   write_texture_set(wave_set("wave"), folder.path());

@@ -19,6 +19,7 @@
 
 #include "global_options.hpp"
 #include "texgen/core/error.hpp"
+#include "texgen/core/memory_budget.hpp"
 #include "texgen/core/progress.hpp"
 #include "texgen/core/staged_files.hpp"
 #include "texgen/core/text_file.hpp"
@@ -158,6 +159,8 @@ surfaces::SurfaceMesh load_mesh(const std::string& mesh, int pixels_across) {
 /// An environment image as linear RGB: 8/16-bit files are taken as sRGB, float as linear.
 OIIO::ImageBuf load_environment(const std::string& path) {
   OIIO::ImageBuf file(path);
+  const OIIO::ImageSpec& header = file.spec();  // the header only, before decoding
+  core::require_image_memory(path, header.width, header.height, header.depth, header.nchannels);
   if (!file.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
     throw core::Error(path, "cannot read the environment map: " + file.geterror());
   }

@@ -1,4 +1,5 @@
-// glTF 2.0 (.gltf with external or embedded buffers, .glb) through tinygltf. The default
+// glTF 2.0 (.gltf with external or embedded buffers, .glb) through tinygltf, after its
+// buffer and image uris are checked to stay beside the file (gltf_uris.hpp). The default
 // scene's node tree is walked with its transforms; every mesh instance contributes its
 // triangle primitives (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN; points and lines are
 // skipped). glTF splits vertices at uv seams; within one instance, vertices at identical
@@ -7,6 +8,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,7 @@
 #include <glm/matrix.hpp>
 
 #include "io/gltf_accessors.hpp"
+#include "io/gltf_uris.hpp"
 #include "io/import_text.hpp"
 #include "io/mesh_readers.hpp"
 #include "mesh/vertex_weld.hpp"
@@ -212,16 +215,27 @@ RawMesh read_gltf(const std::filesystem::path& path) {
   std::string warning;
   std::string extension = path.extension().string();
   for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  const bool ok = extension == ".glb"
-                      ? loader.LoadBinaryFromFile(&model, &error, &warning, path.string())
-                      : loader.LoadASCIIFromFile(&model, &error, &warning, path.string());
+  const bool binary = extension == ".glb";
+  // Read once here, so the uris are checked before tinygltf opens any file they name.
+  const std::string bytes = read_file_bytes(path);
+  check_gltf_uris(path, bytes, binary);
+  if (bytes.size() > std::numeric_limits<unsigned int>::max()) {
+    fail(path, "the file is larger than tinygltf reads (4 GiB)");
+  }
+  const auto size = static_cast<unsigned int>(bytes.size());
+  const std::string folder = path.parent_path().string();
+  const bool ok =
+      binary ? loader.LoadBinaryFromMemory(&model, &error, &warning,
+                                           reinterpret_cast<const unsigned char*>(bytes.data()),
+                                           size, folder)
+             : loader.LoadASCIIFromString(&model, &error, &warning, bytes.data(), size, folder);
   if (!ok) {
     const std::string why = first_line(error);
     fail(path, why.empty() ? "tinygltf could not parse the file" : "invalid glTF: " + why);
   }
   RawMesh mesh = GltfAssembler(path, model).assemble();
   mesh.source = path.string();
-  mesh.format = extension == ".glb" ? "glb" : "gltf";
+  mesh.format = binary ? "glb" : "gltf";
   return mesh;
 }
 

@@ -6,6 +6,7 @@
 #include <system_error>
 
 #include "texgen/core/error.hpp"
+#include "texgen/core/memory_budget.hpp"
 
 namespace texgen::surfaces::detail {
 
@@ -16,6 +17,8 @@ std::string read_file_bytes(const std::filesystem::path& path) {
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
   if (size < 0) fail(path, "cannot determine the file size");
+  core::require_memory(path.string(), "the file is " + std::to_string(size) + " bytes",
+                       static_cast<long double>(size));
   bytes.resize(static_cast<std::size_t>(size));
   in.seekg(0, std::ios::beg);
   in.read(bytes.data(), size);

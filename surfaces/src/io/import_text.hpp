@@ -11,7 +11,8 @@
 
 namespace texgen::surfaces::detail {
 
-/// The whole file as bytes. Throws core::Error(path, ...) when it cannot be read.
+/// The whole file as bytes. Throws core::Error(path, ...) when it cannot be read or is
+/// larger than this machine's memory (core::require_memory, before allocating).
 std::string read_file_bytes(const std::filesystem::path& path);
 
 /// [[noreturn]] core::Error(path, why).

@@ -6,6 +6,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 
 #include "texgen/core/error.hpp"
+#include "texgen/core/memory_budget.hpp"
 
 namespace texgen::synthesis {
 namespace {
@@ -17,6 +18,10 @@ std::string size_text(const OIIO::ImageSpec& spec) {
 /// Reads `path` into a float image, refusing what is not a non-empty 2D image.
 OIIO::ImageBuf read_image(const std::filesystem::path& path, const std::string& role) {
   OIIO::ImageBuf image(path.string());
+  // spec() reads the header only: refuse a size the machine cannot hold before decoding.
+  const OIIO::ImageSpec& header = image.spec();
+  core::require_image_memory(role + " '" + path.string() + "'", header.width, header.height,
+                             header.depth, header.nchannels);
   if (!image.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
     std::string why = image.geterror();
     if (why.empty()) why = "not an image OpenImageIO can read";

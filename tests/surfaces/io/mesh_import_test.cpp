@@ -17,6 +17,7 @@
 #include <tiny_gltf.h>
 #include <glm/geometric.hpp>
 
+#include "io/import_error_of.hpp"
 #include "surfaces_test_support.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/surfaces/mesh/info.hpp"
@@ -25,6 +26,7 @@ namespace texgen::surfaces {
 namespace {
 
 using testing::data_dir;
+using testing::import_error_of;
 using testing::ScratchDir;
 
 glm::dvec3 to_glm(const TriMesh::Point& p) {
@@ -35,15 +37,6 @@ glm::dvec3 face_centroid(const TriMesh& mesh, TriMesh::FaceHandle fh) {
   glm::dvec3 c(0.0);
   for (const auto vh : mesh.fv_range(fh)) c += to_glm(mesh.point(vh)) / 3.0;
   return c;
-}
-
-std::string error_of(const std::filesystem::path& path) {
-  try {
-    import_mesh(path);
-  } catch (const core::Error& e) {
-    return e.what();
-  }
-  return "(no error)";
 }
 
 TEST(MeshImport, QuadObjKeepsEveryCornersUvThroughTriangulation) {
@@ -289,23 +282,25 @@ TEST(MeshImport, BrokenFilesEachFailWithTheirNameAndPrintNothing) {
 
 TEST(MeshImport, ErrorsSayWhatIsWrong) {
   const auto broken = data_dir() / "broken";
-  EXPECT_NE(error_of(broken / "truncated.off").find("truncated"), std::string::npos);
-  EXPECT_NE(error_of(broken / "truncated_faces.ply").find("truncated"), std::string::npos);
-  EXPECT_NE(error_of(broken / "truncated.stl").find("truncated"), std::string::npos);
-  EXPECT_NE(error_of(broken / "bad_index.obj").find("line 4"), std::string::npos);
-  EXPECT_NE(error_of(broken / "huge_counts.off").find("4000000000"), std::string::npos);
-  EXPECT_NE(error_of(broken / "nan_vertex.obj").find("NaN"), std::string::npos);
-  EXPECT_NE(error_of(broken / "inf_vertex.obj").find("infinite"), std::string::npos);
-  EXPECT_NE(error_of(broken / "no_faces.obj").find("no faces"), std::string::npos);
-  EXPECT_NE(error_of(broken / "out_of_bounds.gltf").find("POSITION"), std::string::npos);
-  const std::string unknown = error_of(broken / "unknown_format.xyz");
+  EXPECT_NE(import_error_of(broken / "truncated.off").find("truncated"), std::string::npos);
+  EXPECT_NE(import_error_of(broken / "truncated_faces.ply").find("truncated"), std::string::npos);
+  EXPECT_NE(import_error_of(broken / "truncated.stl").find("truncated"), std::string::npos);
+  EXPECT_NE(import_error_of(broken / "bad_index.obj").find("line 4"), std::string::npos);
+  EXPECT_NE(import_error_of(broken / "huge_counts.off").find("4000000000"), std::string::npos);
+  EXPECT_NE(import_error_of(broken / "huge_counts.ply").find("4000000000"), std::string::npos);
+  EXPECT_NE(import_error_of(broken / "nan_vertex.obj").find("NaN"), std::string::npos);
+  EXPECT_NE(import_error_of(broken / "inf_vertex.obj").find("infinite"), std::string::npos);
+  EXPECT_NE(import_error_of(broken / "no_faces.obj").find("no faces"), std::string::npos);
+  EXPECT_NE(import_error_of(broken / "out_of_bounds.gltf").find("POSITION"), std::string::npos);
+  const std::string unknown = import_error_of(broken / "unknown_format.xyz");
   for (const auto ext : supported_mesh_extensions()) {
     EXPECT_NE(unknown.find(std::string(ext)), std::string::npos) << ext;
   }
-  EXPECT_NE(error_of(data_dir() / "does_not_exist.obj").find("no such file"), std::string::npos);
+  EXPECT_NE(import_error_of(data_dir() / "does_not_exist.obj").find("no such file"),
+            std::string::npos);
   ScratchDir dir;
   std::filesystem::create_directory(dir / "folder.obj");
-  EXPECT_NE(error_of(dir / "folder.obj").find("directory"), std::string::npos);
+  EXPECT_NE(import_error_of(dir / "folder.obj").find("directory"), std::string::npos);
 }
 
 TEST(MeshImport, NonFiniteCoordinatesAreReadForInspectionButRefusedForUse) {

@@ -29,7 +29,9 @@ std::filesystem::path find_texture_set_manifest(const std::filesystem::path& loc
 /// The result's manifest is the file's; name is the manifest's stem; height_amplitude comes
 /// from "height_encoding"."amplitude" (else scale / 2).
 /// Throws core::Error naming the file and what is wrong: unreadable or malformed manifest,
-/// a missing "files" entry or file, wrong channel counts, maps of different sizes.
+/// a missing "files" entry or file, a file name leading outside the manifest's folder
+/// (absolute or up with `..`), wrong channel counts, maps of different sizes, a map whose
+/// header declares more pixels than this machine's memory holds (checked before decoding).
 TextureSet read_texture_set(const std::filesystem::path& location, const std::string& name = "");
 
 }  // namespace texgen::core

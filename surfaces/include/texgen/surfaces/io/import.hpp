@@ -22,8 +22,10 @@ std::span<const std::string_view> supported_mesh_extensions();
 /// OBJ `vt`, PLY `texcoord` lists or vertex `u v`/`s t`, OFF `ST` and glTF TEXCOORD_0 (with
 /// v flipped to the bottom-left origin). glTF vertices at identical positions within one
 /// node are merged, so its split seams become uv seams on one surface.
-/// Throws core::Error on a missing file, unknown extension, malformed or truncated content,
-/// out-of-range indices, or a file with no faces.
+/// Throws core::Error on a missing file, unknown extension, malformed or truncated content
+/// (counts a file of its size cannot hold, a file larger than the machine's memory),
+/// out-of-range indices, a file with no faces, or a glTF buffer or image uri that is not a
+/// data: uri or a file inside the glTF's folder (absolute, `..`, http:, file:, ...).
 RawMesh read_raw_mesh(const std::filesystem::path& path);
 
 /// read_raw_mesh() + refusing non-finite coordinates + build_surface_mesh().

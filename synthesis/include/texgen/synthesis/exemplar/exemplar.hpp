@@ -37,8 +37,9 @@ struct ExemplarFiles {
 };
 
 /// Reads the maps. Throws core::Error naming the file when it is unreadable, empty, not
-/// 2D, or when a companion map's size differs from the colour image's (the message gives
-/// both sizes).
+/// 2D, when its header declares more pixels than this machine's memory holds (checked
+/// before decoding; the message gives the figure), or when a companion map's size differs
+/// from the colour image's (the message gives both sizes).
 Exemplar load_exemplar(const ExemplarFiles& files);
 
 /// Builds an exemplar from an image already in memory (1 or more channels; channels beyond
