@@ -118,6 +118,11 @@ DiffusionOperator periodic_grid_operator(int n, double h) {
 }
 
 GridPattern grow_on_grid(const System& system, int threads, core::Progress& progress, int cells) {
+  if (system.anisotropy != 1.0) {
+    throw core::Error("rd:" + system.name + " anisotropy",
+                      "anisotropic diffusion follows a direction field on a mesh; give --mesh, "
+                      "or anisotropy=1 for the periodic square");
+  }
   const double wavelength = resolution_wavelength(system);
   if (cells <= 0) {
     const double wanted = std::ceil(system.domain * system.edges_per_wavelength / wavelength);

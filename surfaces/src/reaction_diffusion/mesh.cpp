@@ -11,6 +11,8 @@
 
 #include "texgen/core/error.hpp"
 #include "texgen/surfaces/closest_point/surface_locator.hpp"
+#include "texgen/surfaces/direction_field/direction_field.hpp"
+#include "texgen/surfaces/laplacian/anisotropic_laplacian.hpp"
 #include "texgen/surfaces/laplacian/cotan_laplacian.hpp"
 #include "texgen/surfaces/laplacian/max_eigenvalue.hpp"
 #include "texgen/surfaces/texturing/textured_mesh.hpp"
@@ -121,6 +123,47 @@ DiffusionOperator mesh_diffusion_operator(const TriMesh& simulation, double patt
   return op;
 }
 
+DiffusionOperator anisotropic_mesh_operator(const TriMesh& simulation, double pattern_per_object,
+                                            const System& system, LaplacianReport* report,
+                                            nlohmann::json* field_report) {
+  DirectionFieldOptions options;
+  options.symmetry = 2;  // a pattern's stretch has no orientation: a line field
+  if (system.direction == "curvature") {
+    options.guide = DirectionGuide::curvature;
+  } else {
+    options.axis = system.direction == "x"   ? glm::dvec3(1.0, 0.0, 0.0)
+                   : system.direction == "z" ? glm::dvec3(0.0, 0.0, 1.0)
+                                             : glm::dvec3(0.0, 1.0, 0.0);
+  }
+  DirectionField field = build_direction_field(simulation, options);
+  // Per face, the corners' lines with the signs of the first corner's.
+  std::vector<glm::dvec3> face_directions(simulation.n_faces(), glm::dvec3(0.0));
+  for (const TriMesh::FaceHandle f : simulation.faces()) {
+    if (simulation.status(f).deleted()) continue;
+    glm::dvec3 sum(0.0), first(0.0);
+    for (const TriMesh::VertexHandle v : simulation.fv_range(f)) {
+      const glm::dvec3 d = field.direction[static_cast<std::size_t>(v.idx())];
+      if (first == glm::dvec3(0.0)) first = d;
+      sum += glm::dot(d, first) < 0.0 ? -d : d;
+    }
+    face_directions[static_cast<std::size_t>(f.idx())] = sum;
+  }
+  field.direction.clear();
+  if (field_report != nullptr) *field_report = field.to_json();
+  const CotanLaplacian laplacian =
+      build_anisotropic_laplacian(simulation, face_directions, system.anisotropy, 1.0);
+  if (report != nullptr) *report = laplacian.report;
+  const double k2 = pattern_per_object * pattern_per_object;
+  DiffusionOperator op;
+  op.stiffness = laplacian.stiffness;
+  op.mass = laplacian.mass * k2;
+  for (Eigen::Index i = 0; i < op.mass.size(); ++i) {
+    if (!(op.mass[i] > 0.0)) op.mass[i] = 1.0;
+  }
+  op.max_eigenvalue = estimate_max_eigenvalue(laplacian) / k2;
+  return op;
+}
+
 std::vector<Eigen::Vector3d> pattern_positions(const TriMesh& simulation,
                                                double pattern_per_object) {
   std::vector<Eigen::Vector3d> positions(simulation.n_vertices());
@@ -154,7 +197,10 @@ MeshPattern grow_on_mesh(const SurfaceMesh& mesh, const System& system, int thre
   out.simulation = std::move(remeshed.mesh);
   out.remesh = remeshed.report;
   const DiffusionOperator op =
-      mesh_diffusion_operator(out.simulation, out.pattern_per_object, &out.laplacian);
+      system.anisotropy == 1.0
+          ? mesh_diffusion_operator(out.simulation, out.pattern_per_object, &out.laplacian)
+          : anisotropic_mesh_operator(out.simulation, out.pattern_per_object, system,
+                                      &out.laplacian, &out.direction);
   const std::vector<Eigen::Vector3d> positions =
       pattern_positions(out.simulation, out.pattern_per_object);
   out.pattern = grow_pattern(system, op, positions, threads, progress);
@@ -209,6 +255,7 @@ nlohmann::json MeshPattern::to_json() const {
   j["edges_per_wavelength"] = pattern.wavelength / pattern_per_object / remesh.mean_edge;
   j["remesh"] = remesh.to_json();
   j["laplacian"] = laplacian_json;
+  if (!direction.is_null()) j["direction_field"] = direction;
   return j;
 }
 

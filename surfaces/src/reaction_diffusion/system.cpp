@@ -41,6 +41,15 @@ void add_common(std::vector<ParameterInfo>& p, double domain, double tolerance, 
   p.push_back(number_parameter("dt", "time units",
                                "time step; 0 = the largest stable step of the chosen scheme", 0.0,
                                0.0, 1e4));
+  p.push_back(number_parameter("anisotropy", "",
+                               "on meshes: diffusion along the direction field over diffusion "
+                               "across it; 1 = isotropic, > 1 stretches the pattern along it",
+                               1.0, 1.0, 64.0));
+  p.push_back(choice_parameter("direction",
+                               "on meshes with anisotropy > 1: what the pattern follows: an "
+                               "object axis (x, y, z) projected onto the surface, or the least "
+                               "principal curvature",
+                               "y", {"x", "y", "z", "curvature"}));
   p.push_back(choice_parameter("show", "species mapped to colour and height", show, {"a", "b"}));
   p.push_back(choice_parameter("invert", "map 1 - t instead of t", "false", {"false", "true"}));
   p.push_back(ramp_parameter("color_ramp", "colour at t = normalised concentration",
@@ -199,6 +208,8 @@ System make_system(const std::string& name, const nlohmann::json& parameters, st
   system.max_time = read.number("max_time");
   system.scheme = read.choice("scheme");
   system.dt = read.number("dt");
+  system.anisotropy = read.number("anisotropy");
+  system.direction = read.choice("direction");
   system.show = read.choice("show");
   system.invert = read.choice("invert") == "true";
   system.color_ramp = read.ramp("color_ramp");

@@ -25,6 +25,8 @@ struct MeshPattern {
   double target_edge = 0.0;         ///< object units
   RemeshReport remesh;
   LaplacianReport laplacian;
+  /// With anisotropy > 1: the direction field's report (surfaces/direction_field); else null.
+  nlohmann::json direction;
   /// Input/simulation vertex counts, λ (pattern and object units), edges per λ asked and
   /// measured (λ over the mean edge), the remesh and Laplacian reports and the growth.
   nlohmann::json to_json() const;
@@ -37,6 +39,15 @@ struct MeshPattern {
 /// receives the Laplacian's report.
 DiffusionOperator mesh_diffusion_operator(const TriMesh& simulation, double pattern_per_object,
                                           LaplacianReport* report = nullptr);
+
+/// mesh_diffusion_operator() with the diffusion tensor `system.anisotropy` along a line
+/// field following `system.direction` (1 across it): the linear-FEM anisotropic stiffness
+/// (laplacian/anisotropic_laplacian.hpp). The pattern stretches by sqrt(anisotropy) along
+/// the field; the wavelength across it is the isotropic one, so the simulation mesh is as
+/// fine as without anisotropy. `field_report` (may be null) receives the field's report.
+DiffusionOperator anisotropic_mesh_operator(const TriMesh& simulation, double pattern_per_object,
+                                            const System& system, LaplacianReport* report,
+                                            nlohmann::json* field_report);
 
 /// The simulation mesh's vertex positions in pattern units, by vertex index.
 std::vector<Eigen::Vector3d> pattern_positions(const TriMesh& simulation,

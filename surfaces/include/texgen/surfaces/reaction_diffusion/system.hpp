@@ -88,6 +88,12 @@ struct System {
   double max_time = 100000.0;          ///< time units simulated at most per stage
   std::string scheme = "auto";         ///< "auto", "explicit" or "imex"
   double dt = 0.0;                     ///< time step, 0 = chosen from the stability limits
+  /// Meshes: diffusivity along the direction field over across it (both species), >= 1;
+  /// 1 = isotropic (the cotan Laplacian). The 2D grid refuses values other than 1.
+  double anisotropy = 1.0;
+  /// Meshes, with anisotropy > 1: "x", "y", "z" (that object axis projected onto the
+  /// surface) or "curvature" (the least principal curvature direction).
+  std::string direction = "y";
   /// Which species shows: "a" or "b" (default: the one with the pattern's peaks, b).
   std::string show = "b";
   bool invert = false;  ///< t = 1 - t before the ramp and the height
