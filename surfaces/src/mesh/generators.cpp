@@ -146,6 +146,30 @@ RawMesh make_cube(double size) {
   return mesh;
 }
 
+RawMesh make_unit_square(std::size_t quads) {
+  require(quads >= 1, "unit square", "quads must be >= 1");
+  RawMesh mesh;
+  mesh.source = "unit square";
+  const double n = static_cast<double>(quads);
+  for (std::size_t j = 0; j <= quads; ++j)
+    for (std::size_t i = 0; i <= quads; ++i)
+      mesh.add_vertex({static_cast<double>(i) / n, static_cast<double>(j) / n, 0.0});
+  const auto at = [&](std::size_t x, std::size_t y) {
+    return static_cast<std::uint32_t>(y * (quads + 1) + x);
+  };
+  const auto uv = [&](std::size_t x, std::size_t y) {
+    return glm::dvec2(static_cast<double>(x) / n, static_cast<double>(y) / n);
+  };
+  for (std::size_t j = 0; j < quads; ++j)
+    for (std::size_t i = 0; i < quads; ++i) {
+      const std::array<std::uint32_t, 4> quad{at(i, j), at(i + 1, j), at(i + 1, j + 1),
+                                              at(i, j + 1)};
+      const std::array<glm::dvec2, 4> uvs{uv(i, j), uv(i + 1, j), uv(i + 1, j + 1), uv(i, j + 1)};
+      mesh.add_face(quad, uvs);
+    }
+  return mesh;
+}
+
 RawMesh make_nonmanifold_fan(std::size_t fins) {
   require(fins >= 3, "non-manifold fan", "fins must be >= 3, got " + std::to_string(fins));
   RawMesh mesh;

@@ -105,12 +105,8 @@ class MeshField final : public core::Field {
   nlohmann::json parameters_;
 };
 
-}  // namespace
-
-DiffusionOperator mesh_diffusion_operator(const TriMesh& simulation, double pattern_per_object,
-                                          LaplacianReport* report) {
-  const CotanLaplacian laplacian = build_cotan_laplacian(simulation);
-  if (report != nullptr) *report = laplacian.report;
+/// A stiffness and mass in object units as the operator in pattern units.
+DiffusionOperator pattern_operator(const CotanLaplacian& laplacian, double pattern_per_object) {
   // Pattern units: the cotan weights are scale-free; areas scale by k², eigenvalues by 1/k².
   const double k2 = pattern_per_object * pattern_per_object;
   DiffusionOperator op;
@@ -121,6 +117,15 @@ DiffusionOperator mesh_diffusion_operator(const TriMesh& simulation, double patt
   }
   op.max_eigenvalue = estimate_max_eigenvalue(laplacian) / k2;
   return op;
+}
+
+}  // namespace
+
+DiffusionOperator mesh_diffusion_operator(const TriMesh& simulation, double pattern_per_object,
+                                          LaplacianReport* report) {
+  const CotanLaplacian laplacian = build_cotan_laplacian(simulation);
+  if (report != nullptr) *report = laplacian.report;
+  return pattern_operator(laplacian, pattern_per_object);
 }
 
 DiffusionOperator anisotropic_mesh_operator(const TriMesh& simulation, double pattern_per_object,
@@ -153,15 +158,7 @@ DiffusionOperator anisotropic_mesh_operator(const TriMesh& simulation, double pa
   const CotanLaplacian laplacian =
       build_anisotropic_laplacian(simulation, face_directions, system.anisotropy, 1.0);
   if (report != nullptr) *report = laplacian.report;
-  const double k2 = pattern_per_object * pattern_per_object;
-  DiffusionOperator op;
-  op.stiffness = laplacian.stiffness;
-  op.mass = laplacian.mass * k2;
-  for (Eigen::Index i = 0; i < op.mass.size(); ++i) {
-    if (!(op.mass[i] > 0.0)) op.mass[i] = 1.0;
-  }
-  op.max_eigenvalue = estimate_max_eigenvalue(laplacian) / k2;
-  return op;
+  return pattern_operator(laplacian, pattern_per_object);
 }
 
 std::vector<Eigen::Vector3d> pattern_positions(const TriMesh& simulation,

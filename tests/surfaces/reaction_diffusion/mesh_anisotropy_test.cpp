@@ -11,6 +11,7 @@
 
 #include "texgen/core/error.hpp"
 #include "texgen/core/progress.hpp"
+#include "texgen/surfaces/mesh/generators.hpp"
 #include "texgen/surfaces/mesh/surface_mesh.hpp"
 #include "texgen/surfaces/reaction_diffusion/grid.hpp"
 #include "texgen/surfaces/reaction_diffusion/mesh.hpp"
@@ -18,21 +19,6 @@
 
 namespace texgen::surfaces::rd {
 namespace {
-
-/// The unit square in z = 0, 4 x 4 quads (the remesher refines it).
-SurfaceMesh unit_square() {
-  RawMesh raw;
-  const int n = 4;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) raw.add_vertex({double(i) / n, double(j) / n, 0.0});
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const auto at = [&](int x, int y) { return static_cast<std::uint32_t>(y * (n + 1) + x); };
-      const std::uint32_t quad[4] = {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)};
-      raw.add_face(quad);
-    }
-  return build_surface_mesh(raw);
-}
 
 /// Angle (degrees, 0..90) between the stripes' mean direction and the x axis: the stripes
 /// run across the dominant gradient, the major eigenvector of the area-weighted structure
@@ -70,7 +56,7 @@ MeshPattern grow_stripes(double anisotropy, const char* direction) {
                                      {"anisotropy", anisotropy},
                                      {"direction", direction}},
                                     5);
-  return grow_on_mesh(unit_square(), system, 2, core::Progress::silent());
+  return grow_on_mesh(build_surface_mesh(make_unit_square(4)), system, 2, core::Progress::silent());
 }
 
 TEST(MeshAnisotropy, StripesFollowTheAskedDirectionWithinTenDegrees) {

@@ -21,22 +21,8 @@
 namespace texgen::synthesis {
 namespace {
 
-/// The unit square in z = 0 as an n x n grid of quads, uvs = (x, y).
 surfaces::SurfaceMesh unit_square(int n) {
-  surfaces::RawMesh raw;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) raw.add_vertex({double(i) / n, double(j) / n, 0.0});
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const auto at = [&](int x, int y) { return static_cast<std::uint32_t>(y * (n + 1) + x); };
-      const std::uint32_t quad[4] = {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)};
-      const glm::dvec2 uv[4] = {{double(i) / n, double(j) / n},
-                                {double(i + 1) / n, double(j) / n},
-                                {double(i + 1) / n, double(j + 1) / n},
-                                {double(i) / n, double(j + 1) / n}};
-      raw.add_face(quad, uv);
-    }
-  return surfaces::build_surface_mesh(raw);
+  return surfaces::build_surface_mesh(surfaces::make_unit_square(static_cast<std::size_t>(n)));
 }
 
 /// Horizontal stripes 8 texels apart (a sine across the rows), grey.

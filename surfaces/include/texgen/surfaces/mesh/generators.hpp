@@ -25,6 +25,10 @@ RawMesh make_torus(std::size_t rings = 32, std::size_t sides = 16, double major_
 /// maps the full unit uv square (seams on all edges).
 RawMesh make_cube(double size = 2.0);
 
+/// The unit square [0,1]^2 in z = 0 as `quads` x `quads` quads (>= 1), normal +z, uvs = (x, y):
+/// one boundary loop, genus 0.
+RawMesh make_unit_square(std::size_t quads = 4);
+
 /// make_uv_sphere() without the faces around the north pole: one boundary loop, genus 0.
 /// `removed_rings` in [1, rings - 1] bands are taken off (with the vertices only they used).
 RawMesh make_sphere_with_hole(std::size_t rings = 16, std::size_t segments = 32,
