@@ -41,42 +41,55 @@ template <int kEdge>
       shift[i] = (r - dy) * vote.padded_width + r - dx;
     }
   int votes[kMaxVotes];
-  // The votes' colours, one array per channel (eight votes per Float8 below); the spare
-  // votes past `count` are at infinite distance.
-  alignas(32) float red[kMaxVotes], green[kMaxVotes], blue[kMaxVotes];
-  for (int i = count; i < vectors * 8; ++i)
-    red[i] = green[i] = blue[i] = std::numeric_limits<float>::max();
-  const detail::Float4 votes_count = {static_cast<float>(count), static_cast<float>(count),
-                                      static_cast<float>(count), static_cast<float>(count)};
+  // The votes' colours, one array per channel, eight votes per Float8 below; the spare votes
+  // past `count` are black, and kept out of the least distance by `spare`.
+  alignas(32) float red[kMaxVotes] = {}, green[kMaxVotes] = {}, blue[kMaxVotes] = {};
+  detail::Int8 spare{};
+  for (int k = count - 8 * (vectors - 1); k < 8; ++k) spare[k] = -1;
+  const detail::Float8 far = std::numeric_limits<float>::max() - detail::Float8{};
+  const float n = static_cast<float>(count);
+  // Sum of the lanes: halves, then (0 + 1) + (2 + 3).
+  const auto lane_sum = [](const detail::Float8& v) {
+    return detail::horizontal_sum(__builtin_shufflevector(v, v, 0, 1, 2, 3) +
+                                  __builtin_shufflevector(v, v, 4, 5, 6, 7));
+  };
   for (int y = begin; y < end; ++y) {
     for (int x = 0; x < vote.grid.width; ++x) {
       const int* centre =
           &vote.centre[static_cast<std::size_t>(y) * static_cast<std::size_t>(vote.padded_width) +
                        static_cast<std::size_t>(x)];
-      detail::Float4 mean{0.0f, 0.0f, 0.0f, 0.0f};
       for (int i = 0; i < count; ++i) {
         const int v = centre[shift[i]] + step[i];
         votes[i] = v;
         const float* rgb = &level.color4[static_cast<std::size_t>(v) * 4];
-        mean += detail::load4(rgb);
         red[i] = rgb[0];
         green[i] = rgb[1];
         blue[i] = rgb[2];
       }
-      mean /= votes_count;
+      // The mean colour: per channel, the Float8s summed in order, then their lanes.
+      detail::Float8 sr{}, sg{}, sb{}, cr, cg, cb;
+      for (int k = 0; k < vectors; ++k) {
+        detail::load8(cr, red + 8 * k);
+        detail::load8(cg, green + 8 * k);
+        detail::load8(cb, blue + 8 * k);
+        sr += cr;
+        sg += cg;
+        sb += cb;
+      }
+      const detail::Float8 mr = lane_sum(sr) / n - detail::Float8{},
+                           mg = lane_sum(sg) / n - detail::Float8{},
+                           mb = lane_sum(sb) / n - detail::Float8{};
       // The first vote whose colour is closest to the mean: the distances eight at a time,
       // their least, then the first vote at it.
-      const detail::Float8 mr = mean[0] - detail::Float8{}, mg = mean[1] - detail::Float8{},
-                           mb = mean[2] - detail::Float8{};
       alignas(32) float distance[kMaxVotes];
-      detail::Float8 least = std::numeric_limits<float>::max() - detail::Float8{};
+      detail::Float8 least = far;
       for (int k = 0; k < vectors; ++k) {
-        detail::Float8 cr, cg, cb;
         detail::load8(cr, red + 8 * k);
         detail::load8(cg, green + 8 * k);
         detail::load8(cb, blue + 8 * k);
         const detail::Float8 dr = cr - mr, dg = cg - mg, db = cb - mb;
-        const detail::Float8 d = (dr * dr + dg * dg) + db * db;
+        detail::Float8 d = (dr * dr + dg * dg) + db * db;
+        if (k == vectors - 1) d = spare ? far : d;
         std::memcpy(distance + 8 * k, &d, sizeof d);
         least = d < least ? d : least;
       }
