@@ -31,15 +31,8 @@ template <int kEdge>
   const StackLevel& level = vote.level;
   const int edge = kEdge > 0 ? kEdge : 2 * level.radius + 1, r = edge / 2, s = level.spacing;
   const int count = edge * edge, vectors = (count + 7) / 8;
-  // Vote i comes from the neighbourhood centred at (x - dx, y - dy), which covers this texel
-  // at offset (dx, dy): texel index centre + step[i], at centre[(y - dy + r) * padded_width +
-  // x + r - dx] + shift[i] in the padded centres.
-  int step[kMaxVotes], shift[kMaxVotes];
-  for (int dy = -r, i = 0; dy <= r; ++dy)
-    for (int dx = -r; dx <= r; ++dx, ++i) {
-      step[i] = s * (dy * level.width + dx);
-      shift[i] = (r - dy) * vote.padded_width + r - dx;
-    }
+  // Vote (dx, dy) comes from the neighbourhood centred at (x - dx, y - dy), which covers
+  // this texel at offset (dx, dy): the texel index of that centre plus s (dy width + dx).
   int votes[kMaxVotes];
   // The votes' colours, one array per channel, eight votes per Float8 below; the spare votes
   // past `count` are black, and kept out of the least distance by `spare`.
@@ -58,13 +51,17 @@ template <int kEdge>
       const int* centre =
           &vote.centre[static_cast<std::size_t>(y) * static_cast<std::size_t>(vote.padded_width) +
                        static_cast<std::size_t>(x)];
-      for (int i = 0; i < count; ++i) {
-        const int v = centre[shift[i]] + step[i];
-        votes[i] = v;
-        const float* rgb = &level.color4[static_cast<std::size_t>(v) * 4];
-        red[i] = rgb[0];
-        green[i] = rgb[1];
-        blue[i] = rgb[2];
+      for (int dy = -r, i = 0; dy <= r; ++dy) {
+        const int* row = centre + (r - dy) * vote.padded_width + r;
+        const int step = s * dy * level.width;
+        for (int dx = -r; dx <= r; ++dx, ++i) {
+          const int v = row[-dx] + step + s * dx;
+          votes[i] = v;
+          const float* rgb = &level.color4[static_cast<std::size_t>(v) * 4];
+          red[i] = rgb[0];
+          green[i] = rgb[1];
+          blue[i] = rgb[2];
+        }
       }
       // The mean colour: per channel, the Float8s summed in order, then their lanes.
       detail::Float8 sr{}, sg{}, sb{}, cr, cg, cb;
