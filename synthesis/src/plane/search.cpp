@@ -113,7 +113,7 @@ template <int kEdge>
   int radii[kMaxSteps];
   int steps = 0;
   for (int radius = std::max(level.valid_width, level.valid_height) / 2;
-       radius >= 1 && steps < kMaxSteps; radius /= 2)
+       radius >= std::max(1, controls.smallest_radius) && steps < kMaxSteps; radius /= 2)
     radii[steps++] = radius;
   for (int y = begin; y < end; ++y) {
     for (int x = 0; x < grid.width; ++x) {

@@ -16,7 +16,12 @@ struct SearchControls {
   std::uint64_t seed = 1;
   std::uint64_t stream = 0;        ///< distinct per level and pass
   double occurrence_weight = 1.0;  ///< 0 = no penalty
-  int random_samples = 1;          ///< uniform random candidates per position
+  int random_samples = 1;          ///< uniform random candidates per position (at most 8)
+  /// The random search halves its radius from half the exemplar down to this many texels.
+  /// Radii 2 and 1 (what propagation mostly covers) cost 15 % of the time and changed the
+  /// quality within seed noise (14 exemplars at 256^2: median coherence ratio 1.06 -> 1.03
+  /// at seed 1, 1.08 -> 1.08 at seed 2; median copy 0.39 -> 0.41 and 0.41 -> 0.40).
+  int smallest_radius = 4;
   /// Verbatim regions larger than this many positions make joining or keeping them cost
   /// more, in proportion to how far past it they are; 0 = no limit.
   double max_copy_area = 0.0;
