@@ -67,8 +67,14 @@ void copy_regions(const StackLevel& level, const LevelGrid& grid, CopyRegions& o
                         out.region[q] = root;
                       }
                     });
-  out.size.assign(grid.size(), 0);
-  for (const int root : out.region) ++out.size[static_cast<std::size_t>(root)];
+  out.count.assign(grid.size(), 0);
+  for (const int root : out.region) ++out.count[static_cast<std::size_t>(root)];
+  out.size.resize(grid.size());
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, grid.size()),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t q = range.begin(); q < range.end(); ++q)
+                        out.size[q] = out.count[static_cast<std::size_t>(out.region[q])];
+                    });
 }
 
 }  // namespace texgen::synthesis::plane

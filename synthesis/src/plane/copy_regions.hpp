@@ -11,8 +11,9 @@ namespace texgen::synthesis::plane {
 
 struct CopyRegions {
   std::vector<int> region;  ///< region id of every position
-  std::vector<int> size;    ///< positions in each region
+  std::vector<int> size;    ///< positions in the region of every position
   std::vector<int> parent;  ///< scratch: the union-find links
+  std::vector<int> count;   ///< scratch: positions per region id
 };
 
 /// Regions of grid.nearest (periodic: runs continue across the edges), into `out` (its

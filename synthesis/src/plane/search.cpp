@@ -121,9 +121,17 @@ template <int kEdge>
       const std::size_t q = grid.at(x, y);
       int best = -1;
       float best_total = std::numeric_limits<float>::max(), best_cost = best_total;
+      // The cost of keeping or joining a verbatim region of `size` positions: none up to the
+      // limit, then in proportion to how far past it.
+      const bool limited = !regions.size.empty();
+      const auto over_cost = [&](int size) {
+        const float over = static_cast<float>(size) / pass.copy_area - 1.0f;
+        return over > 0.0f ? pass.copy_scale * over : 0.0f;
+      };
       // The propagated candidates: each neighbour's nearest less the step, where that is a
-      // valid centre, and the size of the verbatim region it would join.
-      int propagated[4], joined[4];
+      // valid centre, and the cost of joining the verbatim region it belongs to.
+      int propagated[4];
+      float joined[4];
       for (int k = 0; k < 4; ++k) {
         const glm::ivec2 e = kSteps[k];
         const std::size_t n = grid.at(x + e.x, y + e.y);
@@ -132,19 +140,16 @@ template <int kEdge>
                            c.x < level.margin + level.valid_width &&
                            c.y < level.margin + level.valid_height;
         propagated[k] = valid ? level.index(c) : -1;
-        joined[k] = valid && !regions.size.empty()
-                        ? regions.size[static_cast<std::size_t>(regions.region[n])]
-                        : 0;
+        joined[k] = valid && limited ? over_cost(regions.size[static_cast<std::size_t>(n)]) : 0.0f;
       }
-      // Cost of a candidate that keeps or joins a verbatim region past the limit.
+      const float kept = limited ? over_cost(regions.size[q]) : 0.0f;
+      // Cost of a candidate that keeps or joins a verbatim region past the limit: that of the
+      // largest such region (the cost grows with the size).
       const auto region_cost = [&](int i) {
-        if (regions.size.empty()) return 0.0f;
-        int largest =
-            previous[q] == i ? regions.size[static_cast<std::size_t>(regions.region[q])] : 0;
+        float cost = previous[q] == i ? kept : 0.0f;
         for (int k = 0; k < 4; ++k)
-          if (propagated[k] == i) largest = std::max(largest, joined[k]);
-        const float over = static_cast<float>(largest) / pass.copy_area - 1.0f;
-        return over > 0.0f ? pass.copy_scale * over : 0.0f;
+          if (propagated[k] == i) cost = std::max(cost, joined[k]);
+        return cost;
       };
       // Every candidate is tried once, in this order: the first strictly lowest total
       // wins. The distances of candidates known in advance are computed together (they are
