@@ -8,10 +8,9 @@
 #include <sstream>
 #include <string>
 
-#include <tbb/task_arena.h>
-
 #include "mtl_option.hpp"
 #include "output_folder.hpp"
+#include "run_manifest.hpp"
 #include "solid_field_options.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/core/progress.hpp"
@@ -114,21 +113,13 @@ void run_mesh_texture(const MeshTextureRequest& request, const GlobalOptions& gl
   surfaces::TexturedMesh textured =
       surfaces::texture_mesh(std::move(mesh), field, options, global.threads, progress);
   nlohmann::json& manifest = textured.bake.set.manifest;
-  manifest["version"] = TEXGEN_VERSION;
-  manifest["seed"] = choice.seed;
-  manifest["tileable"] = false;
+  record_run(manifest, choice.seed, false, global);
   manifest["object_frame"] = field.frame();
   surfaces::record_mesh_file(manifest, format, stem, mtl_flavour);
   manifest["timings_ms"]["setup"] = choice.setup_ms;
-  manifest["command_line"] = global.command_line;
   if (choice.preset) manifest["preset"] = request.field.preset;
 
-  tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
-  arena.execute([&] {
-    core::StagedFiles staged(request.output);
-    surfaces::stage_textured_mesh(textured, format, stem, staged, mtl_flavour);
-    staged.commit();
-  });
+  write_textured_mesh(textured, format, stem, mtl_flavour, request.output, global);
   output.keep();
   if (global.quiet) return;
   if (textured.atlas) {

@@ -17,6 +17,7 @@
 #include "parameter_overrides.hpp"
 #include "pattern_help.hpp"
 #include "rd_mesh_run.hpp"
+#include "run_manifest.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/core/progress.hpp"
 #include "texgen/core/texture_set.hpp"
@@ -100,11 +101,8 @@ void run_grid(const RdRequest& request, const surfaces::rd::System& system,
   core::TextureSet set = core::bake_tile(*field, domain, global.threads, progress);
   set.name = name;
   nlohmann::json& manifest = set.manifest;
-  manifest["version"] = TEXGEN_VERSION;
-  manifest["seed"] = system.seed;
-  manifest["tileable"] = true;
+  record_run(manifest, system.seed, true, global);
   manifest["tile_period"] = 1.0;
-  manifest["command_line"] = global.command_line;
   nlohmann::json rd = grid.pattern.to_json();
   rd["system"] = system.name;
   rd["grid_cells"] = grid.cells;

@@ -4,9 +4,8 @@
 #include <filesystem>
 #include <iostream>
 
-#include <tbb/task_arena.h>
-
 #include "output_folder.hpp"
+#include "run_manifest.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/core/progress.hpp"
 #include "texgen/core/staged_files.hpp"
@@ -46,20 +45,12 @@ void run_rd_on_mesh(const RdMeshRequest& request, const surfaces::rd::System& sy
   surfaces::TexturedMesh textured =
       surfaces::texture_mesh(std::move(mesh), *field, options, global.threads, progress);
   nlohmann::json& manifest = textured.bake.set.manifest;
-  manifest["version"] = TEXGEN_VERSION;
-  manifest["seed"] = system.seed;
-  manifest["tileable"] = false;
+  record_run(manifest, system.seed, false, global);
   surfaces::record_mesh_file(manifest, format, stem, mtl_flavour);
-  manifest["command_line"] = global.command_line;
   nlohmann::json rd = grown.to_json();
   rd["system"] = system.name;
   manifest["reaction_diffusion"] = rd;
-  tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
-  arena.execute([&] {
-    core::StagedFiles staged(request.output);
-    surfaces::stage_textured_mesh(textured, format, stem, staged, mtl_flavour);
-    staged.commit();
-  });
+  write_textured_mesh(textured, format, stem, mtl_flavour, request.output, global);
   output.keep();
   if (global.quiet) return;
   const surfaces::rd::StepReport& last = grown.pattern.stages.back();

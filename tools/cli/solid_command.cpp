@@ -19,6 +19,7 @@
 #include "output_folder.hpp"
 #include "pattern_help.hpp"
 #include "region_option.hpp"
+#include "run_manifest.hpp"
 #include "solid_field_options.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/core/progress.hpp"
@@ -127,12 +128,10 @@ void run_solid(const SolidRequest& request, const GlobalOptions& global) {
   core::TextureSet set = core::bake_tile(*choice.field, domain, global.threads, progress);
   set.name = name;
   nlohmann::json& manifest = set.manifest;
-  manifest["version"] = TEXGEN_VERSION;
-  manifest["seed"] = choice.seed;
-  manifest["tileable"] = image_wraps(domain.extent, resolve_tile_period(request));
+  record_run(manifest, choice.seed, image_wraps(domain.extent, resolve_tile_period(request)),
+             global);
   manifest["tile_period"] = resolve_tile_period(request);
   manifest["timings_ms"]["setup"] = choice.setup_ms;
-  manifest["command_line"] = global.command_line;
   if (choice.preset) {
     manifest["preset"] = request.field.preset;
   }

@@ -17,6 +17,7 @@
 #include "mtl_option.hpp"
 #include "output_folder.hpp"
 #include "parameter_overrides.hpp"
+#include "run_manifest.hpp"
 #include "synth_mesh_run.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/core/progress.hpp"
@@ -144,11 +145,8 @@ void run_synth(const SynthRequest& request, const GlobalOptions& global) {
   }
   set.name = name;
   nlohmann::json& manifest = set.manifest;
-  manifest["version"] = TEXGEN_VERSION;
-  manifest["seed"] = settings.plane.seed;
-  manifest["tileable"] = true;
+  record_run(manifest, settings.plane.seed, true, global);
   manifest["tile_period"] = 1.0;
-  manifest["command_line"] = global.command_line;
   nlohmann::json synth;
   synth["exemplar_size"] = {exemplar.width(), exemplar.height_px()};
   synth["height_source"] = height_source;

@@ -7,6 +7,7 @@
 #include <tbb/task_arena.h>
 
 #include "output_folder.hpp"
+#include "run_manifest.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/core/progress.hpp"
 #include "texgen/core/staged_files.hpp"
@@ -77,25 +78,20 @@ void run_synth_on_mesh(const SynthMeshRequest& request, const synthesis::Exempla
   nlohmann::json quality = report;
   quality.erase("seconds");
   nlohmann::json& manifest = textured.bake.set.manifest;
-  manifest["version"] = TEXGEN_VERSION;
-  manifest["seed"] = options.seed;
-  manifest["tileable"] = false;
+  record_run(manifest, options.seed, false, global);
   surfaces::record_mesh_file(manifest, format, stem, mtl_flavour);
-  manifest["command_line"] = global.command_line;
   nlohmann::json synth;
   synth["exemplar_size"] = {exemplar.width(), exemplar.height_px()};
   synth["height_source"] = exemplar.has_height() ? "height map" : "luminance";
   synth["normal_source"] = exemplar.has_normal() ? "normal map" : "height";
   synth["surface"] = report;
   manifest["synthesis"] = synth;
-  arena.execute([&] {
-    core::StagedFiles staged(request.output);
-    surfaces::stage_textured_mesh(textured, format, stem, staged, mtl_flavour);
-    const std::string report_file = stem + "_quality.json";
-    core::detail::write_text_file(quality.dump(2) + "\n", staged.stage(report_file),
-                                  staged.final_path(report_file));
-    staged.commit();
-  });
+  write_textured_mesh(
+      textured, format, stem, mtl_flavour, request.output, global, [&](core::StagedFiles& staged) {
+        const std::string report_file = stem + "_quality.json";
+        core::detail::write_text_file(quality.dump(2) + "\n", staged.stage(report_file),
+                                      staged.final_path(report_file));
+      });
   output.keep();
   if (global.quiet) return;
   const synthesis::SurfaceLevelReport& finest = report.levels.front();

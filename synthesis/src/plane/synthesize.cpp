@@ -5,6 +5,7 @@
 
 #include "exemplar_stack.hpp"
 #include "level_grid.hpp"
+#include "option_checks.hpp"
 #include "search.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/synthesis/exemplar/exemplar_checks.hpp"
@@ -15,11 +16,7 @@ namespace texgen::synthesis {
 namespace {
 
 void check_range(const std::string& name, double value, double low, double high) {
-  if (!(value >= low && value <= high)) {
-    throw core::Error("synthesis option " + name, "it is " + std::to_string(value) +
-                                                      "; give a value in [" + std::to_string(low) +
-                                                      ", " + std::to_string(high) + "]");
-  }
+  detail::check_option_range("synthesis", name, value, low, high);
 }
 
 int level_count(const Exemplar& exemplar, const PlaneOptions& options) {
@@ -54,12 +51,6 @@ void to_json(nlohmann::json& out, const PlaneReport& report) {
 void check_plane_options(const Exemplar& exemplar, const PlaneOptions& options) {
   check_range("width", options.width, 1, 16384);
   check_range("height", options.height, 1, 16384);
-  check_range("neighbourhood", options.neighbourhood, 3, 15);
-  if (options.neighbourhood % 2 == 0) {
-    throw core::Error(
-        "synthesis option neighbourhood",
-        "it is " + std::to_string(options.neighbourhood) + "; give an odd edge (3, 5, 7 ...)");
-  }
   check_range("levels", options.levels, 0, 8);
   check_range("iterations", options.iterations, 1, 32);
   check_range("jitter", options.jitter, 0, 8);
@@ -67,14 +58,7 @@ void check_plane_options(const Exemplar& exemplar, const PlaneOptions& options) 
   check_range("occurrence_weight", options.occurrence_weight, 0.0, 10.0);
   check_range("max_copy_area", options.max_copy_area, 0.0, 1e6);
   check_range("copy_weight", options.copy_weight, 0.0, 100.0);
-  if (exemplar.width() < options.neighbourhood || exemplar.height_px() < options.neighbourhood) {
-    throw core::Error("exemplar '" + exemplar.name + "'",
-                      "it is " + std::to_string(exemplar.width()) + "x" +
-                          std::to_string(exemplar.height_px()) + ", smaller than the " +
-                          std::to_string(options.neighbourhood) + "x" +
-                          std::to_string(options.neighbourhood) +
-                          " neighbourhood; give a larger exemplar or a smaller neighbourhood");
-  }
+  detail::check_neighbourhood("synthesis", exemplar, options.neighbourhood);
 }
 
 int plane_passes(const Exemplar& exemplar, const PlaneOptions& options) {

@@ -18,8 +18,6 @@ SurfaceLevel build_surface_level(const surfaces::TriMesh& source, double edge,
   surfaces::RemeshOptions remesh;
   remesh.decimate_below = 0.75;
   level.mesh = surfaces::remesh_to_edge_length(source, edge, remesh).mesh;
-  level.mesh.garbage_collection();
-  level.mesh.update_normals();
   level.field = surfaces::build_direction_field(level.mesh, direction);
   const std::size_t n = level.mesh.n_vertices();
   level.position.resize(n);

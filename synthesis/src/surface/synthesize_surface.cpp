@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 
 #include "plane/exemplar_stack.hpp"
+#include "plane/option_checks.hpp"
 #include "surface/neighbourhood_tables.hpp"
 #include "surface/surface_level.hpp"
 #include "surface/surface_search.hpp"
@@ -22,11 +23,7 @@ namespace {
 constexpr double kCoarsestVertices = 300.0;
 
 void check_range(const std::string& name, double value, double low, double high) {
-  if (!(value >= low && value <= high)) {
-    throw core::Error("surface synthesis option " + name,
-                      "it is " + std::to_string(value) + "; give a value in [" +
-                          std::to_string(low) + ", " + std::to_string(high) + "]");
-  }
+  detail::check_option_range("surface synthesis", name, value, low, high);
 }
 
 double largest_extent(const surfaces::TriMesh& mesh) {
@@ -111,21 +108,10 @@ void check_surface_options(const Exemplar& exemplar, const SurfaceOptions& optio
                       "give a finite size in object units (0 = from the mesh's size)");
   }
   check_range("vertex_spacing", options.vertex_spacing, 1.0, 8.0);
-  check_range("neighbourhood", options.neighbourhood, 3, 15);
-  if (options.neighbourhood % 2 == 0) {
-    throw core::Error("surface synthesis option neighbourhood",
-                      "it is " + std::to_string(options.neighbourhood) + "; give an odd edge");
-  }
   check_range("levels", options.levels, 0, 8);
   check_range("iterations", options.iterations, 1, 32);
   check_range("occurrence_weight", options.occurrence_weight, 0.0, 10.0);
-  if (exemplar.width() < options.neighbourhood || exemplar.height_px() < options.neighbourhood) {
-    throw core::Error("exemplar '" + exemplar.name + "'",
-                      "it is " + std::to_string(exemplar.width()) + "x" +
-                          std::to_string(exemplar.height_px()) + ", smaller than the " +
-                          std::to_string(options.neighbourhood) + "x" +
-                          std::to_string(options.neighbourhood) + " neighbourhood");
-  }
+  detail::check_neighbourhood("surface synthesis", exemplar, options.neighbourhood);
 }
 
 double default_texel_size(const Exemplar& exemplar, const surfaces::TriMesh& mesh) {
