@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "cli_test_support.hpp"
 
 namespace texgen::cli::testing {
@@ -49,6 +51,29 @@ TEST(CliRd, BadInputIsRefusedInOneLineWithNothingWritten) {
   EXPECT_NE(
       expect_refused(sandbox, "rd spots --mesh no-such-file.obj --mtl maya -o out").find("maya"),
       std::string::npos);
+  // Varying values: a bad source, an end out of range, a stable end, a missing map.
+  EXPECT_NE(expect_refused(sandbox, "rd spots --set rate=0.01..0.02@colour -o out").find("colour"),
+            std::string::npos);
+  expect_refused(sandbox, "rd spots --set beta=12.1..17@height -o out");
+  EXPECT_NE(expect_refused(sandbox, "rd spots --set beta=11.5..12.4@height -o out").find("11.5"),
+            std::string::npos);
+  expect_refused(sandbox, "rd spots --set rate=0.01..0.02@map:no-such.png -o out");
+  expect_refused(sandbox, "rd spots --set rate=0.01..0.02@curvature -o out");  // no mesh
+}
+
+TEST(CliRd, AVaryingParameterIsRecordedWithItsWavelengthRange) {
+  const Sandbox sandbox;
+  const RunResult result = sandbox.run(
+      "--quiet rd spots --size 32 --set domain=30 --set rate=0.02..0.04@height:y -o out");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const nlohmann::json manifest = read_json(sandbox.work() / "out" / "spots.json");
+  const nlohmann::json& rd = manifest["reaction_diffusion"];
+  EXPECT_EQ(manifest["parameters"]["rate"]["from"], "height");
+  EXPECT_EQ(manifest["parameters"]["rate"]["high"], 0.04);
+  ASSERT_TRUE(rd.contains("wavelength_range"));
+  EXPECT_NEAR(rd["wavelength_range"][1].get<double>() / rd["wavelength_range"][0].get<double>(),
+              std::sqrt(2.0), 1e-6);
+  EXPECT_EQ(rd["stages"][0]["kernel"], "csr-varying");
 }
 
 }  // namespace

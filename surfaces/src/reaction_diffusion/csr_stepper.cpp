@@ -1,5 +1,6 @@
 // The generic explicit kernel: the sparse product of the stiffness as given, fused with the
-// reaction, one row per cell.
+// reaction, one row per cell; optionally with each cell's own reaction constants (parameters
+// varying over the domain).
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -13,14 +14,16 @@ namespace {
 class CsrStepper final : public StepperImpl {
  public:
   CsrStepper(const Reaction& r, const DiffusionOperator& op, const std::vector<double>& beta,
-             const std::vector<std::uint8_t>& frozen)
+             const std::vector<std::uint8_t>& frozen, const std::vector<Reaction>& cells)
       : model_(r.model),
         constants_(CellConstants::of(r)),
         stiffness_(op.stiffness),
         inverse_mass_(op.mass.size()),
         beta_(beta),
         frozen_(frozen) {
-    kernel = "csr";
+    kernel = cells.empty() ? "csr" : "csr-varying";
+    cell_constants_.reserve(cells.size());
+    for (const Reaction& cell : cells) cell_constants_.push_back(CellConstants::of(cell));
     for (Eigen::Index i = 0; i < op.mass.size(); ++i) inverse_mass_[i] = 1.0 / op.mass[i];
     stiffness_.makeCompressed();
   }
@@ -76,7 +79,8 @@ class CsrStepper final : public StepperImpl {
               la += value[k] * a[inner[k]];
               lb += value[k] * b[inner[k]];
             }
-            update_cell<M>(constants_, beta_[i], a[i], b[i], la, lb,
+            const CellConstants& k = cell_constants_.empty() ? constants_ : cell_constants_[i];
+            update_cell<M>(k, beta_[i], a[i], b[i], la, lb,
                            inverse_mass_[static_cast<Eigen::Index>(i)], dt, now_.a[i], now_.b[i]);
           }
         });
@@ -84,6 +88,7 @@ class CsrStepper final : public StepperImpl {
 
   ReactionModel model_;
   CellConstants constants_;
+  std::vector<CellConstants> cell_constants_;  ///< per cell, or empty: constants_ everywhere
   Eigen::SparseMatrix<double, Eigen::RowMajor> stiffness_;
   Eigen::VectorXd inverse_mass_;
   std::vector<double> beta_;
@@ -96,8 +101,9 @@ class CsrStepper final : public StepperImpl {
 
 std::unique_ptr<StepperImpl> make_csr_stepper(const Reaction& reaction, const DiffusionOperator& op,
                                               const std::vector<double>& beta,
-                                              const std::vector<std::uint8_t>& frozen) {
-  return std::make_unique<CsrStepper>(reaction, op, beta, frozen);
+                                              const std::vector<std::uint8_t>& frozen,
+                                              const std::vector<Reaction>& cells) {
+  return std::make_unique<CsrStepper>(reaction, op, beta, frozen, cells);
 }
 
 }  // namespace texgen::surfaces::rd::detail

@@ -73,13 +73,18 @@ bool all_below(const double* x, std::size_t n, double bound) {
 
 ExplicitStepper::ExplicitStepper(const Reaction& reaction, const DiffusionOperator& op,
                                  const std::vector<double>& beta,
-                                 const std::vector<std::uint8_t>& frozen, StepKernel kernel) {
+                                 const std::vector<std::uint8_t>& frozen, StepKernel kernel,
+                                 const std::vector<Reaction>& cells) {
   const auto n = static_cast<std::size_t>(op.mass.size());
   if (n == 0 || static_cast<std::size_t>(op.stiffness.rows()) != n ||
       static_cast<std::size_t>(op.stiffness.cols()) != n || beta.size() != n ||
-      (!frozen.empty() && frozen.size() != n)) {
+      (!frozen.empty() && frozen.size() != n) || (!cells.empty() && cells.size() != n)) {
     throw core::Error("reaction-diffusion explicit step",
-                      "operator, beta and frozen sizes differ (or the domain is empty)");
+                      "operator, beta, frozen and cell sizes differ (or the domain is empty)");
+  }
+  if (!cells.empty()) {
+    impl_ = detail::make_csr_stepper(reaction, op, beta, frozen, cells);
+    return;
   }
   const PeriodicGridShape& grid = op.periodic_grid;
   const bool is_grid = grid.cells >= 3 && static_cast<std::size_t>(grid.cells) * grid.cells == n;

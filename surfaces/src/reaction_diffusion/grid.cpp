@@ -2,7 +2,10 @@
 
 #include "texgen/surfaces/reaction_diffusion/grid.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 
 #include "texgen/core/error.hpp"
@@ -117,12 +120,69 @@ DiffusionOperator periodic_grid_operator(int n, double h) {
   return op;
 }
 
-GridPattern grow_on_grid(const System& system, int threads, core::Progress& progress, int cells) {
-  if (system.anisotropy != 1.0) {
-    throw core::Error("rd:" + system.name + " anisotropy",
-                      "anisotropic diffusion follows a direction field on a mesh; give --mesh, "
-                      "or anisotropy=1 for the periodic square");
+DiffusionOperator periodic_anisotropic_grid_operator(int n, double h, double anisotropy,
+                                                     double angle) {
+  const double c = std::cos(angle), s = std::sin(angle), extra = anisotropy - 1.0;
+  const Eigen::Matrix2d tensor{{1.0 + extra * c * c, extra * c * s},
+                               {extra * c * s, 1.0 + extra * s * s}};
+  // Selling's decomposition (Fehrenbach & Mirebeau 2014): reduce a superbase b0 + b1 + b2 = 0
+  // of Z² until it is obtuse for T (bᵢ·T bⱼ ≤ 0, i ≠ j); then T = Σₖ ρₖ eₖ eₖᵀ with
+  // ρₖ = -bᵢ·T bⱼ ≥ 0 and eₖ = bₖ⊥, so ∇·(T∇u) = Σₖ ρₖ (u(x + h eₖ) - 2u + u(x - h eₖ)) / h²:
+  // non-negative weights (monotone: no grid-locked artefacts, whatever the angle) and
+  // consistent, with offsets of length up to about sqrt(anisotropy).
+  std::array<Eigen::Vector2i, 3> b{Eigen::Vector2i(1, 0), Eigen::Vector2i(0, 1),
+                                   Eigen::Vector2i(-1, -1)};
+  auto dot = [&](const Eigen::Vector2i& u, const Eigen::Vector2i& v) {
+    return u.cast<double>().dot(tensor * v.cast<double>());
+  };
+  for (int guard = 0; guard < 1000; ++guard) {
+    bool obtuse = true;
+    for (int i = 0; i < 3 && obtuse; ++i) {
+      for (int j = i + 1; j < 3 && obtuse; ++j) {
+        if (dot(b[i], b[j]) > 1e-12) {
+          const int k = 3 - i - j;
+          const Eigen::Vector2i bi = b[i], bj = b[j];
+          b[i] = -bi;
+          b[j] = bj;
+          b[k] = bi - bj;
+          obtuse = false;
+        }
+      }
+    }
+    if (obtuse) break;
   }
+  DiffusionOperator op;
+  const Eigen::Index cells = static_cast<Eigen::Index>(n) * n;
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(static_cast<std::size_t>(cells) * 7);
+  double weight_sum = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const int i = (k + 1) % 3, j = (k + 2) % 3;
+    const double rho = std::max(0.0, -dot(b[i], b[j]));
+    if (!(rho > 0.0)) continue;
+    weight_sum += rho;
+    const Eigen::Vector2i e(-b[k].y(), b[k].x());
+    for (int y = 0; y < n; ++y) {
+      for (int x = 0; x < n; ++x) {
+        const Eigen::Index cell = static_cast<Eigen::Index>(y) * n + x;
+        for (const int sign : {1, -1}) {
+          const Eigen::Index other =
+              static_cast<Eigen::Index>(wrap(y + sign * e.y(), n)) * n + wrap(x + sign * e.x(), n);
+          entries.emplace_back(cell, other, rho);
+          entries.emplace_back(cell, cell, -rho);
+        }
+      }
+    }
+  }
+  op.stiffness.resize(cells, cells);
+  op.stiffness.setFromTriplets(entries.begin(), entries.end());
+  op.mass = Eigen::VectorXd::Constant(cells, h * h);
+  // Gershgorin: |diagonal| + Σ |off-diagonal| = 4 Σ ρ per row, over the mass.
+  op.max_eigenvalue = 4.0 * weight_sum / (h * h);
+  return op;
+}
+
+GridPattern grow_on_grid(const System& system, int threads, core::Progress& progress, int cells) {
   const double wavelength = resolution_wavelength(system);
   if (cells <= 0) {
     const double wanted = std::ceil(system.domain * system.edges_per_wavelength / wavelength);
@@ -139,7 +199,11 @@ GridPattern grow_on_grid(const System& system, int threads, core::Progress& prog
   GridPattern grid;
   grid.cells = cells;
   grid.spacing = system.domain / cells;
-  const DiffusionOperator op = periodic_grid_operator(cells, grid.spacing);
+  const DiffusionOperator op =
+      system.anisotropy == 1.0
+          ? periodic_grid_operator(cells, grid.spacing)
+          : periodic_anisotropic_grid_operator(cells, grid.spacing, system.anisotropy,
+                                               system.angle * std::numbers::pi / 180.0);
   std::vector<Eigen::Vector3d> positions(static_cast<std::size_t>(cells) * cells);
   for (int j = 0; j < cells; ++j) {
     for (int i = 0; i < cells; ++i) {
@@ -147,7 +211,7 @@ GridPattern grow_on_grid(const System& system, int threads, core::Progress& prog
           Eigen::Vector3d((i + 0.5) * grid.spacing, (j + 0.5) * grid.spacing, 0.0);
     }
   }
-  grid.pattern = grow_pattern(system, op, positions, threads, progress);
+  grid.pattern = grow_pattern(system, op, positions, threads, progress, {}, system.domain);
   return grid;
 }
 

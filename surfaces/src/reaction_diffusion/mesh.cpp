@@ -105,6 +105,15 @@ class MeshField final : public core::Field {
   nlohmann::json parameters_;
 };
 
+/// mean_curvature_magnitude() when a variation asks for curvature, else empty.
+std::vector<double> mean_curvature_if_asked(const TriMesh& mesh, const System& system) {
+  bool asked = false;
+  for (const ParameterVariation& v : system.variations) {
+    asked = asked || v.source == VariationSource::curvature;
+  }
+  return asked ? mean_curvature_magnitude(mesh) : std::vector<double>{};
+}
+
 /// A stiffness and mass in object units as the operator in pattern units.
 DiffusionOperator pattern_operator(const CotanLaplacian& laplacian, double pattern_per_object) {
   // Pattern units: the cotan weights are scale-free; areas scale by k², eigenvalues by 1/k².
@@ -120,6 +129,22 @@ DiffusionOperator pattern_operator(const CotanLaplacian& laplacian, double patte
 }
 
 }  // namespace
+
+std::vector<double> mean_curvature_magnitude(const TriMesh& mesh) {
+  const CotanLaplacian laplacian = build_cotan_laplacian(mesh);
+  Eigen::MatrixX3d x(static_cast<Eigen::Index>(mesh.n_vertices()), 3);
+  for (const auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    x.row(v.idx()) << p[0], p[1], p[2];
+  }
+  const Eigen::MatrixX3d lx = laplacian.stiffness * x;
+  std::vector<double> h(mesh.n_vertices(), 0.0);
+  for (Eigen::Index i = 0; i < lx.rows(); ++i) {
+    if (laplacian.mass[i] > 0.0)
+      h[static_cast<std::size_t>(i)] = lx.row(i).norm() / (2.0 * laplacian.mass[i]);
+  }
+  return h;
+}
 
 DiffusionOperator mesh_diffusion_operator(const TriMesh& simulation, double pattern_per_object,
                                           LaplacianReport* report) {
@@ -200,7 +225,8 @@ MeshPattern grow_on_mesh(const SurfaceMesh& mesh, const System& system, int thre
                                       &out.laplacian, &out.direction);
   const std::vector<Eigen::Vector3d> positions =
       pattern_positions(out.simulation, out.pattern_per_object);
-  out.pattern = grow_pattern(system, op, positions, threads, progress);
+  out.pattern = grow_pattern(system, op, positions, threads, progress,
+                             mean_curvature_if_asked(out.simulation, system));
   return out;
 }
 

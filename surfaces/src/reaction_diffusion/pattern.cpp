@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+#include <string>
+#include <utility>
 
 #include "texgen/core/error.hpp"
+#include "texgen/surfaces/reaction_diffusion/pilot_wavelength.hpp"
 
 namespace texgen::surfaces::rd {
 namespace {
@@ -24,6 +26,48 @@ std::vector<float> normalised(const std::vector<double>& values) {
   return t;
 }
 
+/// Each varying parameter at its value of this corner, for messages.
+std::string corner_text(const System& system, const Reaction& r) {
+  std::string text;
+  for (const ParameterVariation& variation : system.variations) {
+    const std::string name = variation.parameter;
+    const double value = name == "beta"          ? r.beta
+                         : name == "beta_jitter" ? r.beta_jitter
+                         : name == "diffusion_a" ? r.diffusion_a
+                         : name == "diffusion_b" ? r.diffusion_b
+                         : name == "kappa"       ? r.kappa
+                         : name == "sigma"       ? r.sigma
+                         : name == "nu"          ? r.nu
+                         : name == "feed"        ? r.feed
+                         : name == "kill"        ? r.kill
+                                                 : r.rate;
+    text += (text.empty() ? " (at " : ", ") + name + " = " + std::to_string(value);
+  }
+  return text.empty() ? text : text + ", an end of its varying range)";
+}
+
+/// λ of one reaction of `system`: the fastest-growing mode, or Gray-Scott's pilot run.
+double reaction_wavelength(const System& system, const Reaction& r, const Stability& s) {
+  if (s.turing_unstable) return s.wavelength;
+  if (r.model == ReactionModel::gray_scott) {
+    const PilotWavelength pilot = measure_pilot_wavelength(r);
+    if (!pilot.failure.empty()) {
+      throw core::Error("rd:" + system.name + " parameters",
+                        pilot.failure + corner_text(system, r));
+    }
+    return pilot.wavelength;
+  }
+  throw core::Error("rd:" + system.name + " parameters", s.failure + corner_text(system, r));
+}
+
+/// Turk's per-cell β from each cell's own β and jitter (the hash initial_state() uses).
+void vary_beta(const std::vector<Reaction>& cells, std::uint64_t seed, std::vector<double>& beta) {
+  if (cells.empty() || cells.front().model != ReactionModel::turk) return;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    beta[i] = cells[i].beta + cells[i].beta_jitter * (2.0 * unit_hash(seed, i) - 1.0);
+  }
+}
+
 StepControls controls_of(const System& system, int threads) {
   StepControls c;
   c.scheme = system.scheme;
@@ -39,34 +83,47 @@ StepControls controls_of(const System& system, int threads) {
 double predicted_wavelength(const System& system, Stability* stability) {
   const Stability s = analyse_stability(system.first);
   if (stability != nullptr) *stability = s;
-  if (s.turing_unstable) return s.wavelength;
-  const Reaction& r = system.first;
-  if (r.model == ReactionModel::gray_scott) {
-    return 4.0 * std::numbers::pi * std::sqrt(r.diffusion_b / (r.feed + r.kill));
+  return reaction_wavelength(system, system.first, s);
+}
+
+std::pair<double, double> wavelength_range(const System& system, bool second_stage) {
+  const Reaction& base = second_stage ? system.handover.second : system.first;
+  double lo = HUGE_VAL, hi = 0.0;
+  for (const Reaction& corner : extreme_reactions(base, system.variations, second_stage)) {
+    const double wavelength = reaction_wavelength(system, corner, analyse_stability(corner));
+    lo = std::min(lo, wavelength);
+    hi = std::max(hi, wavelength);
   }
-  throw core::Error("rd:" + system.name + " parameters", s.failure);
+  return {lo, hi};
 }
 
 double resolution_wavelength(const System& system) {
-  double wavelength = predicted_wavelength(system);
-  if (system.cascade) {
-    System second = system;
-    second.first = system.handover.second;
-    second.cascade = false;
-    wavelength = std::min(wavelength, predicted_wavelength(second));
-  }
+  double wavelength = wavelength_range(system, false).first;
+  if (system.cascade) wavelength = std::min(wavelength, wavelength_range(system, true).first);
   return wavelength;
 }
 
 GrownPattern grow_pattern(const System& system, const DiffusionOperator& op,
                           const std::vector<Eigen::Vector3d>& positions, int threads,
-                          core::Progress& progress) {
+                          core::Progress& progress, const std::vector<double>& mean_curvature,
+                          double tile) {
   GrownPattern out;
   out.wavelength = predicted_wavelength(system, &out.stability);
+  if (!out.stability.turing_unstable) out.pilot = measure_pilot_wavelength(system.first).to_json();
+  VariationDomain domain{&positions, mean_curvature, tile};
+  if (!system.variations.empty()) {
+    const auto [lo, hi] = wavelength_range(system, false);
+    if (system.cascade) wavelength_range(system, true);  // refuses a stable corner
+    out.wavelength_range = {lo, hi};
+  }
+  const std::vector<Reaction> first_cells =
+      cell_reactions(system.first, system.variations, domain, false);
   std::vector<double> beta;
   out.state = initial_state(system.first, system.seed, positions, op.mass.sum(), beta);
+  vary_beta(first_cells, system.seed, beta);
   const StepControls controls = controls_of(system, threads);
-  out.stages.push_back(simulate(system.first, op, beta, {}, controls, out.state, progress));
+  out.stages.push_back(
+      simulate(system.first, op, beta, {}, controls, out.state, progress, first_cells));
   const std::vector<double>& first_shown = system.show == "a" ? out.state.a : out.state.b;
   out.t = normalised(first_shown);
   if (system.cascade) {
@@ -79,11 +136,14 @@ GrownPattern grow_pattern(const System& system, const DiffusionOperator& op,
     std::vector<double> second_beta;
     const Concentrations fresh = initial_state(system.handover.second, system.seed + 1, positions,
                                                op.mass.sum(), second_beta);
+    const std::vector<Reaction> second_cells =
+        cell_reactions(system.handover.second, system.variations, domain, true);
+    vary_beta(second_cells, system.seed + 1, second_beta);
     for (std::size_t i = 0; i < out.t.size(); ++i) {
       if (out.frozen[i] == 0) out.state.a[i] = fresh.a[i], out.state.b[i] = fresh.b[i];
     }
     out.stages.push_back(simulate(system.handover.second, op, second_beta, out.frozen, controls,
-                                  out.state, progress));
+                                  out.state, progress, second_cells));
     const std::vector<double>& shown = system.show == "a" ? out.state.a : out.state.b;
     std::vector<double> free_values;
     for (std::size_t i = 0; i < shown.size(); ++i) {
@@ -109,9 +169,15 @@ nlohmann::json GrownPattern::to_json() const {
   nlohmann::json j = {
       {"stability", stability.to_json()},
       {"wavelength", wavelength},
-      {"wavelength_source", stability.turing_unstable ? "linear stability: fastest-growing mode"
-                                                      : "Gray-Scott estimate: 4π·sqrt(Db/(F+k))"},
+      {"wavelength_source", stability.turing_unstable
+                                ? "linear stability: fastest-growing mode"
+                                : "pilot run: spectrum peak of the pattern grown on a periodic "
+                                  "grid (no growing mode to predict it)"},
       {"stages", stage_reports}};
+  if (!pilot.is_null()) j["pilot"] = pilot;
+  if (wavelength_range.second > 0.0) {
+    j["wavelength_range"] = {wavelength_range.first, wavelength_range.second};
+  }
   if (!frozen.empty()) j["frozen_cells"] = frozen_cells;
   return j;
 }

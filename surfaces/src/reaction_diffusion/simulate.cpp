@@ -65,14 +65,14 @@ double reaction_stiffness(const Reaction& r) {
 
 /// The reaction rates of every cell into (da, db) (IMEX: diffusion is implicit); returns
 /// max |rate| over unfrozen cells, +inf when one is not finite.
-double rates(const Reaction& r, const std::vector<double>& beta,
+double rates(const Reaction& r, const std::vector<Reaction>& cells, const std::vector<double>& beta,
              const std::vector<std::uint8_t>& frozen, const Concentrations& s,
              std::vector<double>& da, std::vector<double>& db) {
   return tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, s.a.size(), 1024), 0.0,
       [&](const tbb::blocked_range<std::size_t>& range, double worst) {
         for (std::size_t i = range.begin(); i < range.end(); ++i) {
-          react(r, beta[i], s.a[i], s.b[i], da[i], db[i]);
+          react(cells.empty() ? r : cells[i], beta[i], s.a[i], s.b[i], da[i], db[i]);
           // The rates stay as they are: a cell at its floor whose reaction pulls it down is
           // held there by the clamp after the implicit solve, against what diffusion brings
           // in (zeroing the rate instead would let diffusion fill it, step after step). For
@@ -102,17 +102,20 @@ bool healthy(const Concentrations& s) {
   return true;
 }
 
-/// (M - dt D L) factorised once per species; frozen cells pinned by a huge mass.
+/// (M - dt D L) factorised once per species; frozen cells pinned by a huge mass. With a
+/// diffusivity per cell (`per_cell`, else `diffusion` everywhere) it is (M D⁻¹ - dt L), the
+/// same step and still symmetric.
 class ImplicitDiffusion {
  public:
   ImplicitDiffusion(const DiffusionOperator& op, const std::vector<std::uint8_t>& frozen,
-                    double diffusion, double dt)
+                    double diffusion, const std::vector<double>& per_cell, double dt)
       : mass_(op.mass) {
     for (Eigen::Index i = 0; i < mass_.size(); ++i) {
       if (is_frozen(frozen, static_cast<std::size_t>(i))) mass_[i] *= 1e12;
+      if (!per_cell.empty()) mass_[i] /= per_cell[static_cast<std::size_t>(i)];
     }
-    Eigen::SparseMatrix<double> system =
-        -dt * diffusion * Eigen::SparseMatrix<double>(op.stiffness);
+    const double scale = per_cell.empty() ? diffusion : 1.0;
+    Eigen::SparseMatrix<double> system = -dt * scale * Eigen::SparseMatrix<double>(op.stiffness);
     for (Eigen::Index i = 0; i < mass_.size(); ++i) system.coeffRef(i, i) += mass_[i];
     solver_.compute(system);
     if (solver_.info() != Eigen::Success) {
@@ -167,7 +170,7 @@ Concentrations initial_state(const Reaction& r, std::uint64_t seed,
       break;
     }
     case ReactionModel::gray_scott: {
-      constexpr double kSide = 8.0;
+      constexpr double kSide = 20.0;  // smaller seeds die out before a pattern forms
       Eigen::Vector3d lo = Eigen::Vector3d::Constant(HUGE_VAL), hi = -lo;
       for (const auto& p : positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
       const auto squares = static_cast<std::size_t>(std::max(1.0, 0.1 * area / (kSide * kSide)));
@@ -195,16 +198,31 @@ Concentrations initial_state(const Reaction& r, std::uint64_t seed,
 
 StepReport simulate(const Reaction& r, const DiffusionOperator& op, const std::vector<double>& beta,
                     const std::vector<std::uint8_t>& frozen, const StepControls& c,
-                    Concentrations& s, core::Progress& progress) {
+                    Concentrations& s, core::Progress& progress,
+                    const std::vector<Reaction>& cells) {
   const auto start = std::chrono::steady_clock::now();
   const std::size_t n = s.a.size();
   if (n == 0 || static_cast<std::size_t>(op.mass.size()) != n || beta.size() != n ||
-      (!frozen.empty() && frozen.size() != n)) {
-    throw core::Error("reaction-diffusion simulation", "state, operator and beta sizes differ");
+      (!frozen.empty() && frozen.size() != n) || (!cells.empty() && cells.size() != n)) {
+    throw core::Error("reaction-diffusion simulation",
+                      "state, operator, beta and cell sizes differ");
   }
   StepReport report;
-  const double d_max = std::max(r.diffusion_a, r.diffusion_b);
-  const double stiffness = reaction_stiffness(r);
+  double d_max = std::max(r.diffusion_a, r.diffusion_b);
+  double stiffness = reaction_stiffness(r);
+  // Varying parameters: the largest diffusivity, and the stiffest reaction over a sample of
+  // the cells (the blow-up check catches a stiffer cell between them).
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    d_max = std::max({d_max, cells[i].diffusion_a, cells[i].diffusion_b});
+  }
+  for (std::size_t i = 0; i < cells.size(); i += std::max<std::size_t>(1, cells.size() / 255)) {
+    stiffness = std::max(stiffness, reaction_stiffness(cells[i]));
+  }
+  std::vector<double> cell_da, cell_db;
+  for (const Reaction& cell : cells) {
+    cell_da.push_back(cell.diffusion_a);
+    cell_db.push_back(cell.diffusion_b);
+  }
   report.explicit_limit = 2.0 / (d_max * op.max_eigenvalue + stiffness);
   const double explicit_dt = 0.9 * report.explicit_limit;
   const double reaction_dt = 0.2 / stiffness;  // explicit reaction: accurate, well inside 2/|J|
@@ -235,13 +253,14 @@ StepReport simulate(const Reaction& r, const DiffusionOperator& op, const std::v
     std::unique_ptr<ImplicitDiffusion> solve_a, solve_b;
     std::unique_ptr<ExplicitStepper> stepper;
     auto factorise = [&] {
-      solve_a = std::make_unique<ImplicitDiffusion>(op, frozen, r.diffusion_a, dt);
-      solve_b = std::make_unique<ImplicitDiffusion>(op, frozen, r.diffusion_b, dt);
+      solve_a = std::make_unique<ImplicitDiffusion>(op, frozen, r.diffusion_a, cell_da, dt);
+      solve_b = std::make_unique<ImplicitDiffusion>(op, frozen, r.diffusion_b, cell_db, dt);
     };
     if (implicit) {
       factorise();
     } else {
-      stepper = std::make_unique<ExplicitStepper>(r, op, beta, frozen);
+      stepper =
+          std::make_unique<ExplicitStepper>(r, op, beta, frozen, StepKernel::automatic, cells);
       stepper->load(s);
       report.kernel = stepper->kernel();
     }
@@ -264,7 +283,7 @@ StepReport simulate(const Reaction& r, const DiffusionOperator& op, const std::v
       } else {
         for (long k = 0; k < check_every && report.time < c.max_time; ++k) {
           if (k == check_every - 1 || report.time + dt >= c.max_time) before = s;
-          worst = rates(r, beta, frozen, s, da, db);
+          worst = rates(r, cells, beta, frozen, s, da, db);
           solve_a->solve(s.a, da, dt);
           solve_b->solve(s.b, db, dt);
           for (std::size_t i = 0; i < n; ++i) {
@@ -279,6 +298,7 @@ StepReport simulate(const Reaction& r, const DiffusionOperator& op, const std::v
       if (!ok) {
         // Blow-up: back to the last good state with a smaller step, implicit after two.
         if (++report.recoveries > 8) {
+          s = checkpoint;  // the caller keeps the last good state
           throw core::Error("reaction-diffusion simulation",
                             "the concentrations blow up even with steps of " + number(dt) +
                                 " time units; the parameters make the system run away");

@@ -25,10 +25,12 @@ namespace detail {
 
 using StepperImpl = ExplicitStepper::Impl;
 
-/// The sparse product of op.stiffness (csr_stepper.cpp).
+/// The sparse product of op.stiffness (csr_stepper.cpp); `cells`: empty, or each cell's
+/// reaction (same model as `reaction`).
 std::unique_ptr<StepperImpl> make_csr_stepper(const Reaction& reaction, const DiffusionOperator& op,
                                               const std::vector<double>& beta,
-                                              const std::vector<std::uint8_t>& frozen);
+                                              const std::vector<std::uint8_t>& frozen,
+                                              const std::vector<Reaction>& cells = {});
 
 /// The periodic 5-point stencil (grid_stepper.cpp); op.periodic_grid.cells >= 3.
 std::unique_ptr<StepperImpl> make_grid_stepper(const Reaction& reaction,

@@ -42,9 +42,14 @@ void add_common(std::vector<ParameterInfo>& p, double domain, double tolerance, 
                                "time step; 0 = the largest stable step of the chosen scheme", 0.0,
                                0.0, 1e4));
   p.push_back(number_parameter("anisotropy", "",
-                               "on meshes: diffusion along the direction field over diffusion "
-                               "across it; 1 = isotropic, > 1 stretches the pattern along it",
+                               "diffusion along the direction field (meshes) or the angle (2D) "
+                               "over diffusion across it; 1 = isotropic, > 1 stretches the "
+                               "pattern along it",
                                1.0, 1.0, 64.0));
+  p.push_back(number_parameter("angle", "degrees",
+                               "2D with anisotropy > 1: the direction the pattern stretches "
+                               "along, counter-clockwise from the tile's x axis",
+                               0.0, -360.0, 360.0));
   p.push_back(choice_parameter("direction",
                                "on meshes with anisotropy > 1: what the pattern follows: an "
                                "object axis (x, y, z) projected onto the surface, or the least "
@@ -164,8 +169,24 @@ System make_system(const std::string& name, const nlohmann::json& parameters, st
     throw core::Error("reaction-diffusion system \"" + name + "\"",
                       "unknown; valid systems: " + valid);
   }
-  procedural::ParameterReader read(*info, parameters, "rd");
+  // Varying values: each end is read (and range-checked) as a plain value.
+  std::vector<ParameterVariation> variations;
+  nlohmann::json low = parameters.is_object() ? parameters : nlohmann::json::object();
+  nlohmann::json high = low;
+  if (parameters.is_object()) {
+    for (const auto& [key, value] : parameters.items()) {
+      ParameterVariation variation;
+      if (!may_vary(key) && !value.is_object()) continue;  // the reader checks it
+      if (!parse_variation(key, value, variation)) continue;
+      low[key] = variation.low;
+      high[key] = variation.high;
+      variations.push_back(std::move(variation));
+    }
+  }
+  if (!variations.empty()) procedural::ParameterReader(*info, high, "rd");
+  procedural::ParameterReader read(*info, variations.empty() ? parameters : low, "rd");
   System system;
+  system.variations = variations;
   system.name = name;
   system.seed = seed;
   Reaction& r = system.first;
@@ -209,12 +230,16 @@ System make_system(const std::string& name, const nlohmann::json& parameters, st
   system.scheme = read.choice("scheme");
   system.dt = read.number("dt");
   system.anisotropy = read.number("anisotropy");
+  system.angle = read.number("angle");
   system.direction = read.choice("direction");
   system.show = read.choice("show");
   system.invert = read.choice("invert") == "true";
   system.color_ramp = read.ramp("color_ramp");
   system.height_amplitude = read.number("height_amplitude");
   system.parameters = read.values();
+  for (const ParameterVariation& variation : variations) {
+    system.parameters[variation.parameter] = variation.to_json();
+  }
   system.parameters["seed"] = seed;
   return system;
 }

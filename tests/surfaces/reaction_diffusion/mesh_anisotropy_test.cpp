@@ -1,8 +1,9 @@
-// Anisotropic diffusion on a mesh: stripes follow the direction asked for (issue: within 10
-// degrees), measured by the pattern's structure tensor over the simulation mesh.
+// Anisotropic diffusion on a mesh and on the periodic grid: stripes follow the direction
+// asked for (issue: within 10 degrees), measured by the pattern's structure tensor.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -72,9 +73,98 @@ TEST(MeshAnisotropy, StripesFollowTheAskedDirectionWithinTenDegrees) {
   EXPECT_GT(y_angle, 80.0);
 }
 
-TEST(MeshAnisotropy, ThePeriodicGridRefusesAnisotropy) {
-  const System system = make_system("stripes", {{"anisotropy", 4.0}}, 1);
-  EXPECT_THROW(grow_on_grid(system, 1, core::Progress::silent(), 0), core::Error);
+/// Angle (degrees, in [0, 180)) of a periodic grid pattern's stripes from the x axis: across
+/// the major eigenvector of the structure tensor of central differences (wrapping).
+double grid_stripe_angle(const GridPattern& grid) {
+  const int n = grid.cells;
+  const auto& t = grid.pattern.t;
+  auto at = [&](int i, int j) {
+    return static_cast<double>(t[static_cast<std::size_t>(((j + n) % n) * n + (i + n) % n)]);
+  };
+  Eigen::Matrix2d tensor = Eigen::Matrix2d::Zero();
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector2d g(at(i + 1, j) - at(i - 1, j), at(i, j + 1) - at(i, j - 1));
+      tensor += g * g.transpose();
+    }
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(tensor);
+  const Eigen::Vector2d across = solver.eigenvectors().col(1);
+  double angle = std::atan2(across.y(), across.x()) * 180.0 / std::numbers::pi + 90.0;
+  angle = std::fmod(angle + 360.0, 180.0);
+  return angle;
+}
+
+/// Smallest difference of two line directions, degrees in [0, 90].
+double line_angle_difference(double a, double b) {
+  const double d = std::fmod(std::abs(a - b), 180.0);
+  return std::min(d, 180.0 - d);
+}
+
+TEST(GridAnisotropy, StripesFollowTheAskedAngleWithinTenDegrees) {
+  // The same seed for both angles: an isotropic labyrinth cannot pass both. A periodic tile
+  // only holds stripes whose wave vector is a whole number of cycles per tile, so the tile
+  // spans ~14 wavelengths (the nearest such direction is then within a few degrees).
+  for (const double angle : {30.0, 120.0}) {
+    const System system = make_system("stripes",
+                                      {{"domain", 100.0},
+                                       {"anisotropy", 16.0},
+                                       {"angle", angle},
+                                       {"max_time", 30000.0},
+                                       {"edges_per_wavelength", 6.0}},
+                                      5);
+    const GridPattern grid = grow_on_grid(system, 0, core::Progress::silent());
+    const double measured = grid_stripe_angle(grid);
+    ::testing::Test::RecordProperty("angle_asked_" + std::to_string(static_cast<int>(angle)),
+                                    std::to_string(measured));
+    EXPECT_LT(line_angle_difference(measured, angle), 10.0) << "asked " << angle;
+  }
+}
+
+TEST(GridAnisotropy, TheAnisotropicStencilIsTheFivePointOneWhenIsotropic) {
+  const DiffusionOperator plain = periodic_grid_operator(12, 0.5);
+  const DiffusionOperator tensor = periodic_anisotropic_grid_operator(12, 0.5, 1.0, 0.7);
+  EXPECT_LT((Eigen::MatrixXd(plain.stiffness) - Eigen::MatrixXd(tensor.stiffness)).norm(), 1e-12);
+  EXPECT_GE(tensor.max_eigenvalue, plain.max_eigenvalue * (1.0 - 1e-12));
+}
+
+TEST(GridAnisotropy, TheStencilIsConsistentWithTheTensorAtEveryAngle) {
+  // A plane wave u = cos(k·x) of a few cycles per tile: M⁻¹L u ≈ -(kᵀ T k) u.
+  const int n = 96;
+  const double h = 0.5, pi = std::numbers::pi;
+  for (const double anisotropy : {4.0, 32.0}) {
+    for (const double degrees : {0.0, 17.0, 30.0, 45.0, 100.0, 120.0, 163.0}) {
+      const double angle = degrees * pi / 180.0;
+      const DiffusionOperator op = periodic_anisotropic_grid_operator(n, h, anisotropy, angle);
+      const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
+      const Eigen::Matrix2d tensor =
+          (anisotropy - 1.0) * d * d.transpose() + Eigen::Matrix2d::Identity();
+      for (const auto& [m, q] :
+           {std::pair{1, 0}, std::pair{0, 1}, std::pair{2, 1}, std::pair{-1, 2}}) {
+        const Eigen::Vector2d k = 2.0 * pi / (n * h) * Eigen::Vector2d(m, q);
+        Eigen::VectorXd u(n * n);
+        for (int y = 0; y < n; ++y)
+          for (int x = 0; x < n; ++x)
+            u[y * n + x] = std::cos(k.x() * (x + 0.5) * h + k.y() * (y + 0.5) * h);
+        const Eigen::VectorXd lu = (op.stiffness * u).cwiseQuotient(op.mass);
+        const double expected = -k.dot(tensor * k);
+        const double measured = lu.dot(u) / u.dot(u);
+        EXPECT_NEAR(measured / expected, 1.0, 0.05)
+            << anisotropy << " at " << degrees << "° for (" << m << ", " << q << ")";
+      }
+    }
+  }
+}
+
+TEST(GridAnisotropy, TheStencilIsSymmetricWithZeroRowSumsAndBoundedSpectrum) {
+  const DiffusionOperator op = periodic_anisotropic_grid_operator(16, 1.0, 8.0, 0.4);
+  const Eigen::MatrixXd l(op.stiffness);
+  EXPECT_LT((l - l.transpose()).norm(), 1e-12);
+  EXPECT_LT(l.rowwise().sum().cwiseAbs().maxCoeff(), 1e-12);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(l);
+  // Negative semi-definite (diffusion never amplifies), and λmax's bound holds.
+  EXPECT_LT(solver.eigenvalues().maxCoeff(), 1e-9);
+  EXPECT_LE(-solver.eigenvalues().minCoeff(), op.max_eigenvalue * (1.0 + 1e-12));
 }
 
 }  // namespace

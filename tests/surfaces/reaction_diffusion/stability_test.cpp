@@ -61,7 +61,7 @@ TEST(RdStability, GrayScottWithoutAHomogeneousPatternStateIsExplained) {
   const Stability s = analyse_stability(r);
   EXPECT_FALSE(s.has_steady_state);
   EXPECT_NE(s.failure.find("4(F + k)^2"), std::string::npos) << s.failure;
-  // Gray-Scott still gets a wavelength (an estimate, recorded as such).
+  // Gray-Scott still gets a wavelength (measured by a pilot run: pilot_wavelength_test).
   EXPECT_GT(predicted_wavelength(make_system("gray-scott", {}, 0)), 0.0);
 }
 

@@ -8,7 +8,8 @@
 /// - "mesh-ell": a sliced fixed-width (ELL) copy of the stiffness in a locality-preserving
 ///   (reverse Cuthill-McKee) cell order, the concentrations interleaved per cell, the
 ///   reaction and update in SIMD;
-/// - "csr": the sparse product of the stiffness as given (any operator).
+/// - "csr": the sparse product of the stiffness as given (any operator);
+/// - "csr-varying": "csr" with each cell's own reaction (parameters varying over the domain).
 ///
 /// Every kernel computes each cell from the previous step alone, so results do not depend on
 /// the thread count (the same bytes), nor on the SIMD target. "mesh-ell" sums each row in the
@@ -46,9 +47,11 @@ class ExplicitStepper {
   /// `beta`: per cell (Turk's β; ignored by other models); `frozen`: empty or per cell,
   /// non-zero = the cell keeps its values. Sizes must match op (throws core::Error).
   /// The operator, beta and frozen are copied: they need not outlive the stepper.
+  /// `cells`: empty, or one reaction per cell (same model; then the "csr-varying" kernel).
   ExplicitStepper(const Reaction& reaction, const DiffusionOperator& op,
                   const std::vector<double>& beta, const std::vector<std::uint8_t>& frozen,
-                  StepKernel kernel = StepKernel::automatic);
+                  StepKernel kernel = StepKernel::automatic,
+                  const std::vector<Reaction>& cells = {});
   ~ExplicitStepper();
   ExplicitStepper(const ExplicitStepper&) = delete;
   ExplicitStepper& operator=(const ExplicitStepper&) = delete;
@@ -64,7 +67,7 @@ class ExplicitStepper {
   double last_change() const;
   /// True when every concentration is finite and of magnitude below `bound`.
   bool healthy(double bound) const;
-  /// "grid-stencil", "mesh-ell" or "csr".
+  /// "grid-stencil", "mesh-ell", "csr" or "csr-varying".
   const std::string& kernel() const;
 
   struct Impl;  ///< one per kernel (internal)

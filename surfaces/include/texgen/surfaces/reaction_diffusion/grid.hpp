@@ -17,6 +17,16 @@ namespace texgen::surfaces::rd {
 /// Cell (i, j) is index j·n + i, centred at ((i + 0.5)·h, (j + 0.5)·h).
 DiffusionOperator periodic_grid_operator(int n, double h);
 
+/// The anisotropic diffusion ∇·(T∇u) of an n × n periodic grid of spacing h, with the
+/// constant tensor T = anisotropy·d dᵀ + (I - d dᵀ), d = (cos angle, sin angle) (radians,
+/// counter-clockwise from +x): Selling's decomposition of T over an obtuse superbase gives
+/// three lattice offsets with non-negative weights (a monotone, consistent stencil of 7
+/// cells whatever the angle; offsets grow to about sqrt(anisotropy) cells). M = h², λmax by
+/// Gershgorin; simulate() steps it by the sparse kernels (no periodic_grid shape).
+/// anisotropy = 1 gives the 5-point operator's values.
+DiffusionOperator periodic_anisotropic_grid_operator(int n, double h, double anisotropy,
+                                                     double angle);
+
 /// A pattern grown on a periodic grid.
 struct GridPattern {
   int cells = 0;         ///< grid edge in cells
@@ -26,7 +36,9 @@ struct GridPattern {
 
 /// Grows `system` on a periodic square of `system.domain` pattern units with
 /// ceil(domain · edges_per_wavelength / λ) cells per side (at least 8; `cells` > 0
-/// overrides). Throws core::Error when that exceeds 4096 cells per side.
+/// overrides); with system.anisotropy > 1 the diffusion follows system.angle
+/// (periodic_anisotropic_grid_operator). Throws core::Error when that exceeds 4096 cells per
+/// side.
 GridPattern grow_on_grid(const System& system, int threads, core::Progress& progress,
                          int cells = 0);
 

@@ -49,6 +49,11 @@ DiffusionOperator anisotropic_mesh_operator(const TriMesh& simulation, double pa
                                             const System& system, LaplacianReport* report,
                                             nlohmann::json* field_report);
 
+/// |H| per vertex (1 / object units): half the length of the cotan Laplacian of the
+/// positions (the mean-curvature normal's), 0 where a vertex has no area. Curvature-varying
+/// parameters read it (variation.hpp).
+std::vector<double> mean_curvature_magnitude(const TriMesh& mesh);
+
 /// The simulation mesh's vertex positions in pattern units, by vertex index.
 std::vector<Eigen::Vector3d> pattern_positions(const TriMesh& simulation,
                                                double pattern_per_object);

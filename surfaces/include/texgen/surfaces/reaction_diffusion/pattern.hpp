@@ -5,6 +5,7 @@
 /// and height (the system's ramp and relief).
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -22,27 +23,39 @@ struct GrownPattern {
   std::vector<std::uint8_t> frozen;  ///< cascade: cells frozen at the hand-over (else empty)
   Stability stability;               ///< linear theory of the (first) stage
   double wavelength = 0.0;           ///< predicted λ, pattern units
-  std::vector<StepReport> stages;    ///< one per stage
-  nlohmann::json to_json() const;    ///< stability, λ and the stage reports
+  nlohmann::json pilot;              ///< the pilot run that measured λ (Gray-Scott), else null
+  /// With varying parameters: the shortest and longest λ over their ranges (else 0, 0).
+  std::pair<double, double> wavelength_range{0.0, 0.0};
+  std::vector<StepReport> stages;  ///< one per stage
+  nlohmann::json to_json() const;  ///< stability, λ and the stage reports
 };
 
 /// Grows `system` on the domain `op` (cells at `positions`, pattern units): the initial state,
-/// every stage, and t. `progress` advances by 1000 per stage. Throws core::Error for a system
-/// with no Turing instability (saying which condition fails; Gray-Scott excepted: its
-/// patterns grow from finite perturbations), or a blow-up that cannot be recovered from.
+/// every stage, and t. `progress` advances by 1000 per stage. Varying parameters take their
+/// per-cell values from the positions, `mean_curvature` (per cell |H|; meshes) and `tile`
+/// (> 0: a periodic square of that edge, where maps cover the tile; variation.hpp). Throws
+/// core::Error for a system with no Turing instability at some end of its ranges (saying
+/// which condition fails; Gray-Scott: when its pilot run grows no pattern), or a blow-up
+/// that cannot be recovered from.
 GrownPattern grow_pattern(const System& system, const DiffusionOperator& op,
                           const std::vector<Eigen::Vector3d>& positions, int threads,
-                          core::Progress& progress);
+                          core::Progress& progress, const std::vector<double>& mean_curvature = {},
+                          double tile = 0.0);
 
 /// The predicted wavelength of `system`, pattern units: linear theory's fastest-growing
 /// mode, or, for Gray-Scott (whose spots and stripes grow from finite perturbations of a
-/// linearly stable state), 2π·sqrt(Db / (F + k))·2, the length over which b decays, doubled
-/// (a spot and its gap). Throws core::Error when the system has no Turing instability.
+/// linearly stable state), the one a pilot run measures (pilot_wavelength.hpp). Throws
+/// core::Error when the system has no Turing instability, or (Gray-Scott) grows no pattern.
 double predicted_wavelength(const System& system, Stability* stability = nullptr);
 
-/// The wavelength the simulation must resolve, pattern units: predicted_wavelength() of the
-/// first stage or, for a cascade, the shorter of its two stages' (the finer stage grows on the
-/// same cells).
+/// The shortest and longest λ of a stage (the first, or a cascade's second) over the ends of
+/// its varying parameters' ranges (both predicted_wavelength()'s without variations).
+/// Throws as predicted_wavelength() does, naming the end that fails.
+std::pair<double, double> wavelength_range(const System& system, bool second_stage);
+
+/// The wavelength the simulation must resolve, pattern units: the shortest λ of the first
+/// stage over its varying ranges or, for a cascade, the shorter of its two stages' (the finer
+/// stage grows on the same cells).
 double resolution_wavelength(const System& system);
 
 }  // namespace texgen::surfaces::rd

@@ -75,7 +75,8 @@ struct StepReport {
 /// The initial state of `reaction` on the cells at `positions` (pattern units; 2D domains
 /// use z = 0) whose total area is `area` (pattern units²): Turk's a = b = 4 with β jittered
 /// per cell; Meinhardt's steady state ± 1 %; Gray-Scott's (1, 0) with seeded squares of
-/// (0.5, 0.25), edge 8 pattern units, covering about a tenth of the area. Deterministic in
+/// (0.5, 0.25), edge 20 pattern units (Pearson's 20-cell seed at his Du = 2e-5, in our
+/// Da = 0.2 units), covering about a tenth of the area. Deterministic in
 /// `seed`. Fills per-cell β (Turk; the mean β elsewhere) into `beta`.
 Concentrations initial_state(const Reaction& reaction, std::uint64_t seed,
                              const std::vector<Eigen::Vector3d>& positions, double area,
@@ -87,9 +88,12 @@ double unit_hash(std::uint64_t seed, std::uint64_t index);
 /// Steps `state` under `reaction` and `op` until steady state or `controls.max_time`.
 /// Cells with `frozen[i]` != 0 keep their values (Turk's cascade hand-over; empty = none).
 /// `progress` advances to 1000 over the time limit. Throws core::Error when blow-up cannot
-/// be recovered from (the state is then not returned).
+/// be recovered from (`state` then holds the last good state, finite). `cells`: empty, or
+/// each cell's own reaction (parameters varying over the domain, variation.hpp; same model
+/// as `reaction`): steps then use the "csr-varying" kernel, limits the largest diffusivity.
 StepReport simulate(const Reaction& reaction, const DiffusionOperator& op,
                     const std::vector<double>& beta, const std::vector<std::uint8_t>& frozen,
-                    const StepControls& controls, Concentrations& state, core::Progress& progress);
+                    const StepControls& controls, Concentrations& state, core::Progress& progress,
+                    const std::vector<Reaction>& cells = {});
 
 }  // namespace texgen::surfaces::rd

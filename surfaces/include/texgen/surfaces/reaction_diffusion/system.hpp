@@ -20,6 +20,7 @@
 #include "texgen/procedural/color_ramp.hpp"
 #include "texgen/procedural/parameters.hpp"
 #include "texgen/procedural/presets.hpp"
+#include "texgen/surfaces/reaction_diffusion/variation.hpp"
 
 namespace texgen::surfaces::rd {
 
@@ -88,9 +89,12 @@ struct System {
   double max_time = 100000.0;          ///< time units simulated at most per stage
   std::string scheme = "auto";         ///< "auto", "explicit" or "imex"
   double dt = 0.0;                     ///< time step, 0 = chosen from the stability limits
-  /// Meshes: diffusivity along the direction field over across it (both species), >= 1;
-  /// 1 = isotropic (the cotan Laplacian). The 2D grid refuses values other than 1.
+  /// Diffusivity along the direction field (meshes) or along `angle` (2D) over across it
+  /// (both species), >= 1; 1 = isotropic.
   double anisotropy = 1.0;
+  /// 2D, with anisotropy > 1: the direction the pattern stretches along, degrees
+  /// counter-clockwise from the tile's x axis.
+  double angle = 0.0;
   /// Meshes, with anisotropy > 1: "x", "y", "z" (that object axis projected onto the
   /// surface) or "curvature" (the least principal curvature direction).
   std::string direction = "y";
@@ -99,7 +103,10 @@ struct System {
   bool invert = false;  ///< t = 1 - t before the ramp and the height
   procedural::ColorRamp color_ramp{{{0.0f, glm::vec3(0.9f)}, {1.0f, glm::vec3(0.1f)}}};
   double height_amplitude = 0.01;  ///< object units of relief per tile / per mesh extent
-  nlohmann::json parameters;       ///< every effective parameter, for the manifest
+  /// Reaction parameters varying over the domain (variation.hpp); `first` (and the cascade's
+  /// second stage) hold their `low` values.
+  std::vector<ParameterVariation> variations;
+  nlohmann::json parameters;  ///< every effective parameter, for the manifest
 };
 
 /// Every system and its parameters, in a stable order ("spots", "stripes", "gray-scott",
@@ -107,8 +114,10 @@ struct System {
 const std::vector<procedural::PatternInfo>& systems();
 
 /// Builds system `name` from `parameters` (a JSON object; missing keys take defaults) and
-/// `seed`. Throws core::Error for an unknown system (listing the valid ones), an unknown
-/// key (listing the valid keys), a wrong type or an out-of-range value (stating the range).
+/// `seed`. A reaction parameter may be given as a varying value (variation.hpp). Throws
+/// core::Error for an unknown system (listing the valid ones), an unknown key (listing the
+/// valid keys), a wrong type, an out-of-range value (stating the range; both ends of a
+/// varying one are checked) or a malformed variation.
 System make_system(const std::string& name, const nlohmann::json& parameters, std::uint64_t seed);
 
 /// Folder of the shipped reaction-diffusion presets (surfaces/presets/reaction-diffusion).
