@@ -26,7 +26,7 @@ target_link_libraries(texgen_surfaces
 target_compile_definitions(texgen_surfaces PRIVATE
   TEXGEN_RD_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/presets/reaction-diffusion")
 
-file(GLOB preview_sources CONFIGURE_DEPENDS src/preview/*.cpp)
+file(GLOB preview_sources CONFIGURE_DEPENDS src/preview/*.cpp src/preview/projection/*.cpp)
 add_library(texgen_preview ${preview_sources})
 add_library(texgen::preview ALIAS texgen_preview)
 target_include_directories(texgen_preview PUBLIC include PRIVATE src)

@@ -65,6 +65,29 @@ TEST(CliPreview, AovsDirectModeAndQuietOutput) {
   EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "p_uv.exr"));
 }
 
+TEST(CliPreview, MeshesWithoutUvsAreShownDirectOrTriplanar) {
+  PreviewSandbox sandbox;
+  sandbox.write_file("nouv.off", "OFF\n4 2 0\n-1 -1 0\n1 -1 0\n1 1 0\n-1 1 0\n3 0 1 2\n3 0 2 3\n");
+  // A solid set defaults to direct, an image-made one to triplanar; both show the texture.
+  for (const char* extra : {"", " --projection triplanar"}) {
+    const testing::RunResult result = sandbox.run(std::string("--quiet preview set --mesh nouv.off "
+                                                              "--size 24 --aov albedo -o d.exr") +
+                                                  extra);
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    const testing::DecodedImage albedo = decode(sandbox.work() / "d_albedo.exr");
+    const std::vector<float> a = testing::crop(albedo, 8, 12, 1, 1);
+    const std::vector<float> b = testing::crop(albedo, 16, 12, 1, 1);
+    EXPECT_GT(a[0], 0.0f) << extra;
+    EXPECT_NE(a, b) << extra << ": the pattern varies";
+  }
+  nlohmann::json manifest = testing::read_json(sandbox.work() / "set" / "marble.json");
+  manifest["generator"] = "synthesis:image";
+  sandbox.write_file("set/marble.json", manifest.dump());
+  const testing::RunResult result =
+      sandbox.run("--quiet preview set --mesh nouv.off --size 24 -o t.png");
+  EXPECT_EQ(result.exit_code, 0) << result.err;
+}
+
 TEST(CliPreview, TurntableWritesNumberedFramesThatDiffer) {
   PreviewSandbox sandbox;
   ASSERT_EQ(sandbox.run("--quiet preview set --size 16 --turntable 3 -o t.png").exit_code, 0);

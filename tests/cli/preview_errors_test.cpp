@@ -58,8 +58,16 @@ TEST(CliPreviewErrors, LightInsideTheMeshIsRefused) {
 TEST(CliPreviewErrors, EmptySceneAndMeshWithoutUvsAreRefused) {
   PreviewSandbox sandbox;
   sandbox.write_file("nouv.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  const std::string line = expect_refused(sandbox, "preview set --mesh nouv.off -o a.png");
+  // Without uvs the default is direct (or triplanar); asking for uvs is refused.
+  std::string line =
+      expect_refused(sandbox, "preview set --projection uv --mesh nouv.off -o a.png");
   EXPECT_NE(line.find("has no uvs"), std::string::npos) << line;
+  line = expect_refused(sandbox, "preview set --projection box -o a.png");
+  EXPECT_NE(line.find("triplanar"), std::string::npos) << line;
+  line = expect_refused(sandbox, "preview set --direct --projection uv -o a.png");
+  EXPECT_NE(line.find("--direct"), std::string::npos) << line;
+  expect_refused(sandbox, "preview set --projection triplanar --triplanar-sharpness 0 -o a.png");
+  expect_refused(sandbox, "preview set --projection triplanar --texture-scale -1 -o a.png");
   sandbox.write_file("empty.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n");
   expect_refused(sandbox, "preview set --direct --mesh empty.off -o a.png");
 }
@@ -85,6 +93,18 @@ TEST(CliPreviewErrors, DirectModeNeedsASolidGenerator) {
   const std::string line = expect_refused(sandbox, "preview set --direct -o a.png");
   EXPECT_NE(line.find("--direct"), std::string::npos) << line;
   EXPECT_NE(line.find("synthesis:image"), std::string::npos) << line;
+}
+
+TEST(CliPreviewErrors, TriplanarRefusesAnAtlas) {
+  PreviewSandbox sandbox;
+  sandbox.write_file("nouv.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  nlohmann::json manifest = testing::read_json(sandbox.work() / "set" / "marble.json");
+  manifest["generator"] = "rd:spots";
+  manifest["uv_layout"] = nlohmann::json::object();
+  manifest["mesh"] = {{"source", "cow.obj"}};
+  sandbox.write_file("set/marble.json", manifest.dump());
+  const std::string line = expect_refused(sandbox, "preview set --mesh nouv.off -o a.png");
+  EXPECT_NE(line.find("atlas of cow.obj"), std::string::npos) << line;
 }
 
 }  // namespace

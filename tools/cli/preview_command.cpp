@@ -24,9 +24,9 @@
 #include "texgen/core/staged_files.hpp"
 #include "texgen/core/text_file.hpp"
 #include "texgen/core/texture_set_reader.hpp"
-#include "texgen/procedural/solid.hpp"
 #include "texgen/surfaces/io/import.hpp"
 #include "texgen/surfaces/preview/output.hpp"
+#include "texgen/surfaces/preview/projection/choice.hpp"
 #include "texgen/surfaces/preview/render.hpp"
 
 namespace texgen::cli {
@@ -43,7 +43,10 @@ struct PreviewRequest {
   std::string lights;
   std::string size = "512x512";
   int spp = 1;
-  bool direct = false;
+  bool direct = false;         ///< alias of --projection direct
+  std::string projection;      ///< uv|triplanar|direct; empty: per mesh (default_projection)
+  double texture_scale = 0.0;  ///< texture units per object unit; 0 = from the set / mesh
+  double triplanar_sharpness = 4.0;
   bool blinn = false;
   std::string normals = "bump";
   double bump_scale = 1.0;
@@ -128,27 +131,6 @@ nlohmann::json read_manifest_only(const fs::path& manifest_path) {
   return manifest;
 }
 
-/// The solid field a manifest describes ("generator": "solid:<pattern>", "parameters").
-std::unique_ptr<core::Field> field_from_manifest(const nlohmann::json& manifest,
-                                                 const fs::path& manifest_path) {
-  const std::string generator = manifest.value("generator", std::string());
-  if (generator.rfind("solid:", 0) != 0) {
-    throw core::Error("--direct", "needs a solid texture set (generator \"solid:...\"), but " +
-                                      manifest_path.filename().string() + " was made by \"" +
-                                      generator + "\"; render its maps instead (drop --direct)");
-  }
-  nlohmann::json parameters = manifest.value("parameters", nlohmann::json::object());
-  procedural::SolidOptions options;
-  if (parameters.contains("seed") && parameters["seed"].is_number_unsigned()) {
-    options.seed = parameters["seed"].get<std::uint64_t>();
-  }
-  if (parameters.contains("tile_period") && parameters["tile_period"].is_number()) {
-    options.tile_period = parameters["tile_period"].get<double>();
-  }
-  for (const char* key : {"seed", "tile_period", "tiling_adjustments"}) parameters.erase(key);
-  return procedural::make_solid(generator.substr(6), parameters, options);
-}
-
 /// `pixels_across`: the larger image dimension; the built-in sphere is tessellated for it.
 surfaces::SurfaceMesh load_mesh(const std::string& mesh, int pixels_across) {
   if (mesh == "sphere") return surfaces::preview_sphere_mesh_for_view(pixels_across);
@@ -198,10 +180,27 @@ fs::path numbered(const fs::path& path, int index) {
   return path.parent_path() / (path.stem().string() + suffix + path.extension().string());
 }
 
-/// One scene of the image (several side by side for --sheet).
+/// One scene of the image (several side by side for --sheet), with how the set reaches it.
 struct Shot {
   std::unique_ptr<surfaces::PreviewScene> scene;
+  surfaces::Projection projection = surfaces::Projection::uv;
+  std::unique_ptr<core::Field> field;  ///< direct projection
+  surfaces::PreviewSurface surface;
 };
+
+/// --projection, or --direct (its alias); nullopt: the default for each mesh.
+std::optional<surfaces::Projection> requested_projection(const PreviewRequest& request) {
+  if (request.projection.empty()) {
+    if (request.direct) return surfaces::Projection::direct;
+    return std::nullopt;
+  }
+  const surfaces::Projection projection = surfaces::parse_projection(request.projection);
+  if (request.direct && projection != surfaces::Projection::direct) {
+    throw core::Error("--direct", "contradicts --projection " + request.projection +
+                                      " (--direct means --projection direct)");
+  }
+  return projection;
+}
 
 void run_preview(const PreviewRequest& request, const GlobalOptions& global) {
   const auto start = std::chrono::steady_clock::now();
@@ -221,17 +220,9 @@ void run_preview(const PreviewRequest& request, const GlobalOptions& global) {
   if (!std::isfinite(request.bump_scale))
     throw core::Error("--bump-scale", "must be a finite number");
 
+  const std::optional<surfaces::Projection> projection = requested_projection(request);
   const fs::path manifest_path = core::find_texture_set_manifest(request.set_dir, request.name);
-  std::optional<core::TextureSet> set;
-  nlohmann::json manifest;
-  std::unique_ptr<core::Field> field;
-  if (request.direct) {
-    manifest = read_manifest_only(manifest_path);
-    field = field_from_manifest(manifest, manifest_path);
-  } else {
-    set = core::read_texture_set(manifest_path);
-    manifest = set->manifest;
-  }
+  const nlohmann::json manifest = read_manifest_only(manifest_path);
 
   surfaces::PreviewSurface surface;
   surface.material = surfaces::material_from_manifest(manifest, manifest_path.string());
@@ -253,12 +244,6 @@ void run_preview(const PreviewRequest& request, const GlobalOptions& global) {
   if (request.blinn) surface.material.model = surfaces::SpecularModel::blinn_phong;
   surface.normals = parse_normals(request.normals);
   surface.bump_scale = request.bump_scale;
-  std::optional<surfaces::PreviewMaps> maps;
-  if (set) {
-    maps.emplace(*set);
-    surface.maps = &*maps;
-  }
-  surface.field = field.get();
   std::optional<surfaces::PreviewEnvironment> environment;
   if (!request.environment.empty()) {
     environment.emplace(load_environment(request.environment));
@@ -284,14 +269,35 @@ void run_preview(const PreviewRequest& request, const GlobalOptions& global) {
     settings.aovs = {};
   }
   std::vector<Shot> shots;
+  bool need_maps = false;
   for (const std::string& name : meshes) {
     const surfaces::SurfaceMesh mesh = load_mesh(name, std::max(size.width, size.height));
-    if (!mesh.has_uvs && !request.direct) {
-      throw core::Error("mesh " + (name == "sphere" || name == "plane" ? name : mesh.source),
-                        "has no uvs: run `texgen mesh` first or use --direct");
+    const bool builtin = name == "sphere" || name == "plane";
+    Shot shot;
+    shot.scene = std::make_unique<surfaces::PreviewScene>(mesh);
+    shot.projection = projection.value_or(surfaces::default_projection(manifest, mesh.has_uvs));
+    surfaces::check_projection(shot.projection, manifest, mesh.has_uvs,
+                               builtin ? name : mesh.source);
+    // The frame `texgen mesh` recorded belongs to mesh files; the built-in shapes get their own.
+    const surfaces::ObjectFrame frame =
+        surfaces::projection_frame(manifest, mesh, !builtin, request.texture_scale);
+    shot.surface = surface;
+    if (shot.projection == surfaces::Projection::direct) {
+      shot.field = surfaces::direct_field(manifest, frame);
+      shot.surface.field = shot.field.get();
+    } else if (shot.projection == surfaces::Projection::triplanar) {
+      shot.surface.triplanar =
+          surfaces::triplanar_mapping(manifest, frame, request.triplanar_sharpness);
     }
-    Shot shot{std::make_unique<surfaces::PreviewScene>(mesh)};
+    need_maps = need_maps || shot.projection != surfaces::Projection::direct;
     shots.push_back(std::move(shot));
+  }
+  std::optional<surfaces::PreviewMaps> maps;
+  if (need_maps) {
+    maps.emplace(core::read_texture_set(manifest_path));
+    for (Shot& shot : shots) {
+      if (shot.projection != surfaces::Projection::direct) shot.surface.maps = &*maps;
+    }
   }
 
   const int frames = request.turntable > 0 ? request.turntable : 1;
@@ -311,7 +317,8 @@ void run_preview(const PreviewRequest& request, const GlobalOptions& global) {
                       : surfaces::studio_lights(scene.bounding_center(), scene.bounding_radius(),
                                                 glm::normalize(camera.eye - camera.target));
       if (frame == 0) surfaces::check_lights_outside(scene, lights);
-      row.push_back(surfaces::render_preview(scene, surface, lights, camera, settings, progress));
+      row.push_back(
+          surfaces::render_preview(scene, shot.surface, lights, camera, settings, progress));
     }
     rendered.push_back(row.size() == 1 ? std::move(row.front()) : surfaces::side_by_side(row));
   }
@@ -375,8 +382,8 @@ void register_preview(CLI::App& app, const GlobalOptions& global) {
       ->type_name("NAME");
   preview
       ->add_option("--mesh", request->mesh,
-                   "Mesh file (.obj .off .ply .stl .gltf .glb, with uvs unless --direct), or "
-                   "the built-in sphere or plane")
+                   "Mesh file (.obj .off .ply .stl .gltf .glb; without uvs it is shown by "
+                   "--projection triplanar or direct), or the built-in sphere or plane")
       ->type_name("FILE|sphere|plane")
       ->capture_default_str();
   preview->add_option("--lights", request->lights, "Light file (JSON, see below)")
@@ -388,9 +395,26 @@ void register_preview(CLI::App& app, const GlobalOptions& global) {
       ->type_name("N")
       ->check(CLI::Range(1, 4096))
       ->capture_default_str();
-  preview->add_flag("--direct", request->direct,
-                    "Evaluate the solid texture at each visible point (footprint-filtered) "
-                    "instead of sampling its baked maps");
+  preview
+      ->add_option("--projection", request->projection,
+                   "How the set reaches the mesh: uv (its uvs), triplanar (maps projected along "
+                   "x, y, z, blended by the normal), direct (the solid texture evaluated at each "
+                   "visible point). Default: uv when the mesh has uvs, else direct for a solid "
+                   "texture, else triplanar")
+      ->type_name("uv|triplanar|direct");
+  preview->add_flag("--direct", request->direct, "Same as --projection direct");
+  preview
+      ->add_option("--texture-scale", request->texture_scale,
+                   "Triplanar and direct: texture units per object unit (one tile = the set's "
+                   "extent); default: the mesh's largest extent = 1, or the object_frame "
+                   "`texgen mesh` recorded")
+      ->type_name("S");
+  preview
+      ->add_option("--triplanar-sharpness", request->triplanar_sharpness,
+                   "Triplanar blend exponent k (weights |n_axis|^k), 1..64; larger = narrower "
+                   "blend zones")
+      ->type_name("K")
+      ->capture_default_str();
   preview->add_flag("--blinn", request->blinn,
                     "Blinn-Phong specular (n.h)^a instead of Phong (r.v)^a");
   preview

@@ -5,6 +5,7 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -53,8 +54,18 @@ void check_surface(const PreviewScene& scene, const PreviewSurface& surface) {
     throw core::Error("preview surface",
                       "give either texture maps or a field (direct mode), not both");
   }
-  if (surface.maps != nullptr && !scene.has_uvs()) {
-    throw core::Error("preview mesh", "has no uvs: run `texgen mesh` first or use --direct");
+  if (surface.maps != nullptr && !scene.has_uvs() && !surface.triplanar) {
+    throw core::Error("preview mesh",
+                      "has no uvs: use triplanar projection or direct mode, or run `texgen mesh` "
+                      "first");
+  }
+  if (surface.triplanar) {
+    const TriplanarMapping& t = *surface.triplanar;
+    if (!(t.tiles_per_unit > 0.0) || !std::isfinite(t.tiles_per_unit) || !(t.sharpness >= 1.0) ||
+        !(t.sharpness <= 64.0)) {
+      throw core::Error("preview triplanar mapping",
+                        "tiles per unit must be finite and > 0 and sharpness in [1, 64]");
+    }
   }
   if (!std::isfinite(surface.bump_scale)) {
     throw core::Error("preview bump scale", "must be a finite number");

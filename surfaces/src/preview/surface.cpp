@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include "preview/mip.hpp"
+#include "preview/projection/triplanar_looks.hpp"
 
 namespace texgen::surfaces::render_detail {
 
@@ -92,7 +93,9 @@ void looks_from_field(const SceneData& data, const PreviewSurface& surface,
 void surface_looks(const SceneData& data, const PreviewSurface& surface,
                    std::span<const SurfacePoint> points, std::span<SurfaceLook> looks,
                    LookScratch& scratch) {
-  if (surface.maps != nullptr) {
+  if (surface.maps != nullptr && surface.triplanar) {
+    looks_from_triplanar(surface, points, looks);
+  } else if (surface.maps != nullptr) {
     looks_from_maps(data, surface, points, looks);
   } else if (surface.field != nullptr) {
     looks_from_field(data, surface, points, looks, scratch);

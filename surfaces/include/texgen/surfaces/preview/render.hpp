@@ -6,6 +6,7 @@
 /// TBB; output is bit-identical whatever the thread count.
 
 #include <cstddef>
+#include <optional>
 
 #include <OpenImageIO/imagebuf.h>
 #include <glm/vec3.hpp>
@@ -16,6 +17,7 @@
 #include "texgen/surfaces/preview/lights.hpp"
 #include "texgen/surfaces/preview/maps.hpp"
 #include "texgen/surfaces/preview/material.hpp"
+#include "texgen/surfaces/preview/projection/triplanar.hpp"
 #include "texgen/surfaces/preview/scene.hpp"
 
 namespace texgen::surfaces {
@@ -29,8 +31,14 @@ enum class NormalSource {
 
 /// What the surface looks like. With neither maps nor field it is plain white.
 struct PreviewSurface {
-  const PreviewMaps* maps = nullptr;   ///< sampled at the hit's uv (needs a mesh with uvs)
-  const core::Field* field = nullptr;  ///< direct mode: evaluated at the hit position
+  /// Sampled at the hit's uv (needs a mesh with uvs), or projected when `triplanar` is set.
+  const PreviewMaps* maps = nullptr;
+  /// Direct mode: evaluated at the hit position (object units; place it on the object with
+  /// direct_field() / core::ScaledField, as `texgen mesh` does).
+  const core::Field* field = nullptr;
+  /// Set: the maps are projected along x, y, z and blended (projection/triplanar.hpp)
+  /// instead of sampled at uvs, so the mesh needs none.
+  std::optional<TriplanarMapping> triplanar;
   Material material;
   NormalSource normals = NormalSource::bump;
   double bump_scale = 1.0;  ///< multiplies the height (object units) for bump; default 1
@@ -81,8 +89,9 @@ struct PreviewFrame {
 /// Renders `scene` as seen by `camera`. `progress` advances by one unit per 8x8 tile (give
 /// it a total of tile_count(settings)). Throws core::Error for image sizes outside
 /// 1..16384, spp outside 1..4096, threads < 0, a bad camera (eye == target, up parallel to
-/// the view, fov outside (0, 180)), maps given for a scene without uvs, or a surface with
-/// both maps and a field.
+/// the view, fov outside (0, 180)), maps given for a scene without uvs and without triplanar
+/// projection, a triplanar mapping with tiles_per_unit <= 0 or sharpness outside 1..64, or a
+/// surface with both maps and a field.
 PreviewFrame render_preview(const PreviewScene& scene, const PreviewSurface& surface,
                             const LightRig& lights, const Camera& camera,
                             const RenderSettings& settings,
