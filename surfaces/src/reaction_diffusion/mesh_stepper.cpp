@@ -1,8 +1,10 @@
-// The mesh's explicit kernel: the stiffness as sliced ELL (slices of kEllSlice rows padded to
-// the slice's longest row, so the inner loop has a fixed trip count) in reverse
-// Cuthill-McKee order (a row's neighbours sit close in memory), the two species interleaved
-// per cell so one 16-byte load fetches a neighbour's (a, b); stepped by ell_slices(). Each
-// row sums its entries in the stiffness' own order, so the numbers are the CSR kernel's.
+// The mesh's explicit kernel: M⁻¹L's off-diagonal weights as sliced ELL (slices of kEllSlice
+// rows padded to the slice's longest row, so the inner loop has a fixed trip count), in
+// single precision, in reverse Cuthill-McKee order (a row's neighbours sit close in memory),
+// the two species interleaved per cell so one 16-byte load fetches a neighbour's (a, b);
+// stepped by ell_slices(). The rows sum to 0 (DiffusionOperator), so the diagonal is not
+// stored: (M⁻¹L u)_i = Σ_j w_ij (u_j - u_i), which also keeps a uniform state exactly
+// uniform whatever the weights' rounding.
 
 #include <algorithm>
 
@@ -16,17 +18,29 @@
 namespace texgen::surfaces::rd::detail {
 namespace {
 
-/// The stiffness in sliced ELL form, rows and columns in the new order.
+/// M⁻¹L's off-diagonal entries in sliced ELL form, rows and columns in the new order.
 struct SlicedEll {
   std::vector<std::size_t> slice_start;  ///< first entry of each slice (+ the end)
   std::vector<int> width;                ///< entries per row in each slice
   std::vector<int> column;               ///< 2 × new cell index; padding = the row's own
-  std::vector<double> value;             ///< padding = 0
-  EllMatrix view() const { return {slice_start.data(), width.data(), column.data(), value.data()}; }
+  std::vector<float> weight;             ///< L_ij / M_i; padding = 0
+  EllMatrix view() const {
+    return {slice_start.data(), width.data(), column.data(), weight.data()};
+  }
 };
 
+/// Row i's off-diagonal entries of m.
+int off_diagonal_count(const Eigen::SparseMatrix<double, Eigen::RowMajor>& m, int i) {
+  int count = 0;
+  for (int e = m.outerIndexPtr()[i]; e < m.outerIndexPtr()[i + 1]; ++e) {
+    count += m.innerIndexPtr()[e] != i ? 1 : 0;
+  }
+  return count;
+}
+
 SlicedEll build_ell(const Eigen::SparseMatrix<double, Eigen::RowMajor>& m,
-                    const std::vector<int>& order, const std::vector<int>& rank) {
+                    const Eigen::VectorXd& mass, const std::vector<int>& order,
+                    const std::vector<int>& rank) {
   const std::size_t n = order.size();
   const std::size_t slices = (n + kEllSlice - 1) / kEllSlice;
   SlicedEll ell;
@@ -35,14 +49,13 @@ SlicedEll build_ell(const Eigen::SparseMatrix<double, Eigen::RowMajor>& m,
   for (std::size_t s = 0; s < slices; ++s) {
     int w = 0;
     for (std::size_t r = s * kEllSlice; r < std::min(n, (s + 1) * kEllSlice); ++r) {
-      w = std::max(w,
-                   static_cast<int>(m.outerIndexPtr()[order[r] + 1] - m.outerIndexPtr()[order[r]]));
+      w = std::max(w, off_diagonal_count(m, order[r]));
     }
     ell.width[s] = w;
     ell.slice_start[s + 1] = ell.slice_start[s] + kEllSlice * static_cast<std::size_t>(w);
   }
   ell.column.assign(ell.slice_start.back(), 0);
-  ell.value.assign(ell.slice_start.back(), 0.0);
+  ell.weight.assign(ell.slice_start.back(), 0.0f);
   for (std::size_t s = 0; s < slices; ++s) {
     const auto w = static_cast<std::size_t>(ell.width[s]);
     for (std::size_t r = 0; r < kEllSlice; ++r) {
@@ -50,10 +63,13 @@ SlicedEll build_ell(const Eigen::SparseMatrix<double, Eigen::RowMajor>& m,
       const std::size_t base = ell.slice_start[s] + r * w;
       std::size_t k = 0;
       if (row < n) {
-        for (int e = m.outerIndexPtr()[order[row]]; e < m.outerIndexPtr()[order[row] + 1];
-             ++e, ++k) {
-          ell.column[base + k] = 2 * rank[static_cast<std::size_t>(m.innerIndexPtr()[e])];
-          ell.value[base + k] = m.valuePtr()[e];
+        const int i = order[row];
+        for (int e = m.outerIndexPtr()[i]; e < m.outerIndexPtr()[i + 1]; ++e) {
+          const int j = m.innerIndexPtr()[e];
+          if (j == i) continue;
+          ell.column[base + k] = 2 * rank[static_cast<std::size_t>(j)];
+          ell.weight[base + k] = static_cast<float>(m.valuePtr()[e] / mass[i]);
+          ++k;
         }
       }
       // Padding (and the rows past n in the last slice) reads the row's own cell, times 0.
@@ -78,12 +94,10 @@ class MeshStepper final : public StepperImpl {
     for (std::size_t k = 0; k < n_; ++k) {
       rank[static_cast<std::size_t>(order_[k])] = static_cast<int>(k);
     }
-    ell_ = build_ell(stiffness, order_, rank);
-    inverse_mass_.assign(padded_, 0.0);
+    ell_ = build_ell(stiffness, op.mass, order_, rank);
     beta_.assign(padded_, 0.0);
     for (std::size_t k = 0; k < n_; ++k) {
       const auto cell = static_cast<std::size_t>(order_[k]);
-      inverse_mass_[k] = 1.0 / op.mass[static_cast<Eigen::Index>(cell)];
       beta_[k] = beta[cell];
       if (!frozen.empty() && frozen[cell] != 0) frozen_.push_back(k);
     }
@@ -113,7 +127,6 @@ class MeshStepper final : public StepperImpl {
   void advance(double dt, long steps) override {
     EllStep step = step_;
     step.dt = dt;
-    step.inverse_mass = inverse_mass_.data();
     step.beta = beta_.data();
     const EllMatrix matrix = ell_.view();
     for (long s = 0; s < steps; ++s) {
@@ -148,9 +161,9 @@ class MeshStepper final : public StepperImpl {
   EllStep step_;
   std::vector<int> order_;  ///< order_[k] = the caller's cell at position k
   SlicedEll ell_;
-  std::vector<double> inverse_mass_, beta_;  ///< per position (padded to whole slices)
-  std::vector<std::size_t> frozen_;          ///< frozen positions
-  std::vector<double> state_[2];             ///< (a, b) per position (padded)
+  std::vector<double> beta_;         ///< per position (padded to whole slices)
+  std::vector<std::size_t> frozen_;  ///< frozen positions
+  std::vector<double> state_[2];     ///< (a, b) per position (padded)
   int now_ = 0;
   bool stepped_ = false;
 };

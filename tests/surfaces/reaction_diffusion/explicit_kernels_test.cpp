@@ -1,10 +1,12 @@
 // The fast explicit kernels against the generic CSR one: the periodic grid stencil agrees to
 // rounding (its arithmetic is rearranged: fused multiply-adds), whether it sweeps several
-// steps per tile or not; the mesh's sliced ELL in reverse Cuthill-McKee order agrees exactly;
-// each gives the same bytes on 1 and 2 threads, and simulate() picks them by itself.
+// steps per tile or not; the mesh's sliced ELL in reverse Cuthill-McKee order agrees to
+// within its single-precision weights; each gives the same bytes on 1 and 2 threads, and
+// simulate() picks them by itself.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -135,7 +137,11 @@ TEST_P(RdExplicitKernels, GridSweepsGiveTheBitsOfSingleSteps) {
   EXPECT_EQ(a.last_change(), b.last_change());
 }
 
-TEST_P(RdExplicitKernels, MeshEllAgreesWithCsrExactly) {
+// The ELL stores L_ij / M_i in single precision (relative rounding ≤ 6e-8): over 60 steps
+// the state moves by O(1) (checked below) and the two kernels stay within 1e-6 of each other.
+constexpr double kEllTolerance = 1e-6;
+
+TEST_P(RdExplicitKernels, MeshEllAgreesWithCsrToItsWeightsRounding) {
   const Reaction r = reaction_of(GetParam());
   const DiffusionOperator op = irregular_mesh_operator();
   std::vector<double> beta;
@@ -145,9 +151,28 @@ TEST_P(RdExplicitKernels, MeshEllAgreesWithCsrExactly) {
   const Concentrations ell = run(StepKernel::mesh_ell, r, op, beta, {}, start, dt, 60, 1, &name);
   const Concentrations csr = run(StepKernel::csr, r, op, beta, {}, start, dt, 60, 1);
   EXPECT_EQ(name, "mesh-ell");
-  EXPECT_EQ(ell.a, csr.a);
-  EXPECT_EQ(ell.b, csr.b);
+  EXPECT_LT(relative_difference(ell, csr), kEllTolerance);
   EXPECT_GT(relative_difference(ell, start), 1e-3);
+}
+
+TEST_P(RdExplicitKernels, MeshEllKeepsAUniformStateExactlyUniform) {
+  // The ELL sums w·(u_j - u_i): a uniform state has no diffusion at all, whatever the
+  // weights' rounding, so every cell takes the same reaction-only steps.
+  const Reaction r = reaction_of(GetParam());
+  const DiffusionOperator op = irregular_mesh_operator();
+  const std::size_t n = static_cast<std::size_t>(op.mass.size());
+  std::vector<double> beta;
+  Concentrations start = varied_state(r, n, beta);
+  std::fill(beta.begin(), beta.end(), beta[0]);
+  std::fill(start.a.begin(), start.a.end(), start.a[0]);
+  std::fill(start.b.begin(), start.b.end(), start.b[0]);
+  const Concentrations out =
+      run(StepKernel::mesh_ell, r, op, beta, {}, start, stable_dt(r, op), 50, 2);
+  for (std::size_t i = 0; i < n; ++i) {
+    ASSERT_EQ(out.a[i], out.a[0]) << i;
+    ASSERT_EQ(out.b[i], out.b[0]) << i;
+  }
+  EXPECT_NE(out.a[0], start.a[0]);  // the reaction did act
 }
 
 TEST_P(RdExplicitKernels, SameBytesOnOneAndTwoThreads) {
@@ -194,7 +219,7 @@ TEST(RdExplicitKernelsFrozen, FrozenCellsKeepTheirValuesInEveryKernel) {
     const double dt = stable_dt(r, *op);
     const Concentrations fast = run(StepKernel::automatic, r, *op, beta, frozen, start, dt, 30, 2);
     const Concentrations csr = run(StepKernel::csr, r, *op, beta, frozen, start, dt, 30, 2);
-    EXPECT_LT(relative_difference(fast, csr), 1e-13);
+    EXPECT_LT(relative_difference(fast, csr), op == &grid_op ? 1e-13 : kEllTolerance);
     for (std::size_t i = 0; i < n; ++i) {
       if (frozen[i] == 0) continue;
       ASSERT_EQ(fast.a[i], start.a[i]);
@@ -225,14 +250,14 @@ TEST(RdExplicitKernelsChoice, LastChangeIsTheLastStepsLargestChange) {
   std::vector<double> beta;
   const Concentrations start = varied_state(r, op.mass.size(), beta);
   const double dt = stable_dt(r, op);
-  const Concentrations before = run(StepKernel::csr, r, op, beta, {}, start, dt, 9, 1);
-  const Concentrations after = run(StepKernel::csr, r, op, beta, {}, start, dt, 10, 1);
-  double expected = 0.0;
-  for (std::size_t i = 0; i < start.a.size(); ++i) {
-    expected = std::max(
-        {expected, std::abs(after.a[i] - before.a[i]), std::abs(after.b[i] - before.b[i])});
-  }
   for (const StepKernel kernel : {StepKernel::mesh_ell, StepKernel::csr}) {
+    const Concentrations before = run(kernel, r, op, beta, {}, start, dt, 9, 1);
+    const Concentrations after = run(kernel, r, op, beta, {}, start, dt, 10, 1);
+    double expected = 0.0;
+    for (std::size_t i = 0; i < start.a.size(); ++i) {
+      expected = std::max(
+          {expected, std::abs(after.a[i] - before.a[i]), std::abs(after.b[i] - before.b[i])});
+    }
     ExplicitStepper stepper(r, op, beta, {}, kernel);
     stepper.load(start);
     EXPECT_EQ(stepper.last_change(), 0.0);
