@@ -53,8 +53,7 @@ TEST(CliBenchRd, TinyQuickRunWritesPositiveFiguresAndTheChart) {
   EXPECT_EQ(json["grid"]["kernel"], "grid-stencil");
   EXPECT_EQ(json["mesh"]["kernel"], "mesh-ell");
   EXPECT_LT(json["grid"]["max_relative_difference"].get<double>(), 1e-10);
-  // mesh-ell's weights are single precision: it agrees with the plain CSR product to ~1e-7.
-  EXPECT_LT(json["mesh"]["max_relative_difference"].get<double>(), 1e-5);
+  EXPECT_LT(json["mesh"]["max_relative_difference"].get<double>(), 1e-10);
   ASSERT_FALSE(json["chart"]["rows"].empty());
   for (const auto& row : json["chart"]["rows"]) EXPECT_GT(row["error"].get<double>(), 0.0);
   const std::string svg = read_text(sandbox.work() / "chart.svg");

@@ -65,9 +65,10 @@ std::string bunny_line(const bench::RdSpotsRun& bunny, int threads) {
   const nlohmann::json& stage = bunny.report["stages"].back();
   char buffer[512];
   std::snprintf(buffer, sizeof buffer,
-                "  bunny spots: %.2f s on %d threads (stepping %.2f s; %s, %ld %s steps, dt %.3g, "
+                "  bunny spots: %.2f s on %d threads (cpu time %.2f s; stepping %.2f s; %s, %ld %s "
+                "steps, dt %.3g, "
                 "residual %.2g), %d simulation vertices, %d spots vs %.1f predicted (%+.1f%%)\n",
-                bunny.seconds, threads, bunny.simulate_seconds,
+                bunny.seconds, threads, bunny.cpu_seconds, bunny.simulate_seconds,
                 stage["steady"].get<bool>() ? "steady" : "NOT steady", stage["steps"].get<long>(),
                 stage["scheme"].get<std::string>().c_str(), stage["dt"].get<double>(),
                 stage["residual"].get<double>(), bunny.report["simulation_vertices"].get<int>(),
@@ -133,6 +134,7 @@ void run_bench_rd(BenchRdOptions options, const GlobalOptions& global) {
                        {"threads", options.threads},
                        {"repeats", options.bunny_repeats},
                        {"simulate_s", bunny.simulate_seconds},
+                       {"cpu_s", bunny.cpu_seconds},
                        {"count_error", bunny.measured_spots / bunny.predicted_spots - 1.0},
                        {"growth", bunny.report}};
     std::cout << bunny_line(bunny, options.threads);

@@ -17,13 +17,14 @@ namespace texgen::bench {
 struct RdSpotsRun {
   double seconds = 0.0;           ///< wall time of grow_on_mesh (remesh, operator, growth)
   double simulate_seconds = 0.0;  ///< of which stepping
+  double cpu_seconds = 0.0;       ///< CPU time of the process, all threads, during the run
   double predicted_spots = 0.0;   ///< predicted_spot_count()
   int measured_spots = 0;         ///< count_mesh_regions(t > 0.5)
   nlohmann::json report;          ///< MeshPattern::to_json()
 };
 
 /// Grows spots on the mesh file `path` (repaired as `texgen rd` does) on `threads` threads,
-/// `repeats` times (≥ 1); seconds are the median, the rest from the last run.
+/// `repeats` times (≥ 1); seconds and cpu_seconds are medians, the rest from the last run.
 RdSpotsRun run_spots_on_mesh(const std::string& path, int threads, int repeats);
 
 /// The surface of `path`, remeshed to about `vertices` vertices, as a diffusion operator in

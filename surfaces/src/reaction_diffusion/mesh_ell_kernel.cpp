@@ -1,5 +1,5 @@
 // The sliced-ELL explicit step for every Highway target, and its runtime dispatch. A row's
-// sum Σ w·(u_j - u_i) runs over (a, b) pairs (one 16-byte load per neighbour, a GCC vector
+// sum Σ w·u_j + d·u_i runs over (a, b) pairs (one 16-byte load per neighbour, a GCC vector
 // extension); the slice's reaction and update run in vectors of the target, in
 // update_cell()'s order with each product and sum its own rounded operation: the same bits
 // on every target.
@@ -36,34 +36,36 @@ HWY_INLINE V AtLeast(V x, V floor) {
 #endif
 }
 
-/// The sums Σ weight[k]·((a, b)[column[k]] - (a, b)_row) of a slice's rows, each over its
-/// entries in order, as pairs into `sums` (a₀, b₀, a₁, b₁, ...). column[k] is the offset of
-/// the cell's a in the state (2 × its index: scaled addressing, no shift per entry). W fixed
-/// (unrolled) or 0 (= the slice's width).
+/// The sums Σ weight[k]·(a, b)[column[k]] + diagonal·(a, b)_row of a slice's rows, each
+/// over its entries in order, as pairs into `sums` (a₀, b₀, a₁, b₁, ...). column[k] is the
+/// offset of the cell's a in the state (2 × its index: scaled addressing, no shift per
+/// entry). W fixed (unrolled) or 0 (= the slice's width).
 template <int W>
 HWY_INLINE void SliceSums(const EllMatrix& m, const EllStep& s, std::size_t slice,
                           double* HWY_RESTRICT sums) {
   const int width = m.width[slice];
   const int* column = m.column + m.slice_start[slice];
-  const float* weight = m.weight + m.slice_start[slice];
+  const double* weight = m.weight + m.slice_start[slice];
+  const double* diagonal = m.diagonal + slice * kEllSlice;
   auto* out = reinterpret_cast<Pair*>(sums);
   const auto* own = reinterpret_cast<const Pair*>(s.from) + slice * kEllSlice;
   const std::size_t w = static_cast<std::size_t>(width);
   for (std::size_t r = 0; r < kEllSlice; r += 4, column += 4 * w, weight += 4 * w) {
     // Four rows' chains of additions interleaved: they overlap in the pipeline.
     auto at = [&](int offset) { return *reinterpret_cast<const Pair*>(s.from + offset); };
-    auto times = [](float x, Pair p) { return static_cast<double>(x) * p; };
-    const Pair u0 = own[r], u1 = own[r + 1], u2 = own[r + 2], u3 = own[r + 3];
     Pair s0 = {0.0, 0.0}, s1 = s0, s2 = s0, s3 = s0;
     const int entries = W > 0 ? W : width;
 #pragma GCC unroll 16
     for (int k = 0; k < entries; ++k) {
-      s0 = s0 + times(weight[k], at(column[k]) - u0);
-      s1 = s1 + times(weight[w + k], at(column[w + k]) - u1);
-      s2 = s2 + times(weight[2 * w + k], at(column[2 * w + k]) - u2);
-      s3 = s3 + times(weight[3 * w + k], at(column[3 * w + k]) - u3);
+      s0 = s0 + weight[k] * at(column[k]);
+      s1 = s1 + weight[w + k] * at(column[w + k]);
+      s2 = s2 + weight[2 * w + k] * at(column[2 * w + k]);
+      s3 = s3 + weight[3 * w + k] * at(column[3 * w + k]);
     }
-    out[r] = s0, out[r + 1] = s1, out[r + 2] = s2, out[r + 3] = s3;
+    out[r] = s0 + diagonal[r] * own[r];
+    out[r + 1] = s1 + diagonal[r + 1] * own[r + 1];
+    out[r + 2] = s2 + diagonal[r + 2] * own[r + 2];
+    out[r + 3] = s3 + diagonal[r + 3] * own[r + 3];
   }
 }
 

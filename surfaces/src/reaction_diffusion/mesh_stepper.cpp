@@ -1,10 +1,9 @@
-// The mesh's explicit kernel: M⁻¹L's off-diagonal weights as sliced ELL (slices of kEllSlice
-// rows padded to the slice's longest row, so the inner loop has a fixed trip count), in
-// single precision, in reverse Cuthill-McKee order (a row's neighbours sit close in memory),
-// the two species interleaved per cell so one 16-byte load fetches a neighbour's (a, b);
-// stepped by ell_slices(). The rows sum to 0 (DiffusionOperator), so the diagonal is not
-// stored: (M⁻¹L u)_i = Σ_j w_ij (u_j - u_i), which also keeps a uniform state exactly
-// uniform whatever the weights' rounding.
+// The mesh's explicit kernel: M⁻¹L as sliced ELL (its off-diagonal entries in slices of
+// kEllSlice rows padded to the slice's longest row, so the inner loop has a fixed trip
+// count; the diagonal and the mass apart, folded in) in reverse Cuthill-McKee order (a row's
+// neighbours sit close in memory), the two species interleaved per cell so one 16-byte load
+// fetches a neighbour's (a, b); stepped by ell_slices(). It agrees with the CSR kernel to
+// rounding (M⁻¹ is applied to each entry instead of to the row's sum).
 
 #include <algorithm>
 
@@ -18,14 +17,15 @@
 namespace texgen::surfaces::rd::detail {
 namespace {
 
-/// M⁻¹L's off-diagonal entries in sliced ELL form, rows and columns in the new order.
+/// M⁻¹L in sliced ELL form, rows and columns in the new order.
 struct SlicedEll {
   std::vector<std::size_t> slice_start;  ///< first entry of each slice (+ the end)
   std::vector<int> width;                ///< entries per row in each slice
   std::vector<int> column;               ///< 2 × new cell index; padding = the row's own
-  std::vector<float> weight;             ///< L_ij / M_i; padding = 0
+  std::vector<double> weight;            ///< L_ij / M_i; padding = 0
+  std::vector<double> diagonal;          ///< L_ii / M_i per row; padding rows 0
   EllMatrix view() const {
-    return {slice_start.data(), width.data(), column.data(), weight.data()};
+    return {slice_start.data(), width.data(), column.data(), weight.data(), diagonal.data()};
   }
 };
 
@@ -55,7 +55,8 @@ SlicedEll build_ell(const Eigen::SparseMatrix<double, Eigen::RowMajor>& m,
     ell.slice_start[s + 1] = ell.slice_start[s] + kEllSlice * static_cast<std::size_t>(w);
   }
   ell.column.assign(ell.slice_start.back(), 0);
-  ell.weight.assign(ell.slice_start.back(), 0.0f);
+  ell.weight.assign(ell.slice_start.back(), 0.0);
+  ell.diagonal.assign(slices * kEllSlice, 0.0);
   for (std::size_t s = 0; s < slices; ++s) {
     const auto w = static_cast<std::size_t>(ell.width[s]);
     for (std::size_t r = 0; r < kEllSlice; ++r) {
@@ -66,9 +67,13 @@ SlicedEll build_ell(const Eigen::SparseMatrix<double, Eigen::RowMajor>& m,
         const int i = order[row];
         for (int e = m.outerIndexPtr()[i]; e < m.outerIndexPtr()[i + 1]; ++e) {
           const int j = m.innerIndexPtr()[e];
-          if (j == i) continue;
+          const double entry = m.valuePtr()[e] / mass[i];
+          if (j == i) {
+            ell.diagonal[row] += entry;
+            continue;
+          }
           ell.column[base + k] = 2 * rank[static_cast<std::size_t>(j)];
-          ell.weight[base + k] = static_cast<float>(m.valuePtr()[e] / mass[i]);
+          ell.weight[base + k] = entry;
           ++k;
         }
       }

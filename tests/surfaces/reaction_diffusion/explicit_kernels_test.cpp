@@ -1,12 +1,11 @@
 // The fast explicit kernels against the generic CSR one: the periodic grid stencil agrees to
 // rounding (its arithmetic is rearranged: fused multiply-adds), whether it sweeps several
 // steps per tile or not; the mesh's sliced ELL in reverse Cuthill-McKee order agrees to
-// within its single-precision weights; each gives the same bytes on 1 and 2 threads, and
-// simulate() picks them by itself.
+// rounding too (the mass is folded into its weights); each gives the same bytes on 1 and 2
+// threads, and simulate() picks them by itself.
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -137,11 +136,7 @@ TEST_P(RdExplicitKernels, GridSweepsGiveTheBitsOfSingleSteps) {
   EXPECT_EQ(a.last_change(), b.last_change());
 }
 
-// The ELL stores L_ij / M_i in single precision (relative rounding ≤ 6e-8): over 60 steps
-// the state moves by O(1) (checked below) and the two kernels stay within 1e-6 of each other.
-constexpr double kEllTolerance = 1e-6;
-
-TEST_P(RdExplicitKernels, MeshEllAgreesWithCsrToItsWeightsRounding) {
+TEST_P(RdExplicitKernels, MeshEllAgreesWithCsrToRounding) {
   const Reaction r = reaction_of(GetParam());
   const DiffusionOperator op = irregular_mesh_operator();
   std::vector<double> beta;
@@ -151,28 +146,8 @@ TEST_P(RdExplicitKernels, MeshEllAgreesWithCsrToItsWeightsRounding) {
   const Concentrations ell = run(StepKernel::mesh_ell, r, op, beta, {}, start, dt, 60, 1, &name);
   const Concentrations csr = run(StepKernel::csr, r, op, beta, {}, start, dt, 60, 1);
   EXPECT_EQ(name, "mesh-ell");
-  EXPECT_LT(relative_difference(ell, csr), kEllTolerance);
+  EXPECT_LT(relative_difference(ell, csr), 1e-13);
   EXPECT_GT(relative_difference(ell, start), 1e-3);
-}
-
-TEST_P(RdExplicitKernels, MeshEllKeepsAUniformStateExactlyUniform) {
-  // The ELL sums w·(u_j - u_i): a uniform state has no diffusion at all, whatever the
-  // weights' rounding, so every cell takes the same reaction-only steps.
-  const Reaction r = reaction_of(GetParam());
-  const DiffusionOperator op = irregular_mesh_operator();
-  const std::size_t n = static_cast<std::size_t>(op.mass.size());
-  std::vector<double> beta;
-  Concentrations start = varied_state(r, n, beta);
-  std::fill(beta.begin(), beta.end(), beta[0]);
-  std::fill(start.a.begin(), start.a.end(), start.a[0]);
-  std::fill(start.b.begin(), start.b.end(), start.b[0]);
-  const Concentrations out =
-      run(StepKernel::mesh_ell, r, op, beta, {}, start, stable_dt(r, op), 50, 2);
-  for (std::size_t i = 0; i < n; ++i) {
-    ASSERT_EQ(out.a[i], out.a[0]) << i;
-    ASSERT_EQ(out.b[i], out.b[0]) << i;
-  }
-  EXPECT_NE(out.a[0], start.a[0]);  // the reaction did act
 }
 
 TEST_P(RdExplicitKernels, SameBytesOnOneAndTwoThreads) {
@@ -219,7 +194,7 @@ TEST(RdExplicitKernelsFrozen, FrozenCellsKeepTheirValuesInEveryKernel) {
     const double dt = stable_dt(r, *op);
     const Concentrations fast = run(StepKernel::automatic, r, *op, beta, frozen, start, dt, 30, 2);
     const Concentrations csr = run(StepKernel::csr, r, *op, beta, frozen, start, dt, 30, 2);
-    EXPECT_LT(relative_difference(fast, csr), op == &grid_op ? 1e-13 : kEllTolerance);
+    EXPECT_LT(relative_difference(fast, csr), 1e-13);
     for (std::size_t i = 0; i < n; ++i) {
       if (frozen[i] == 0) continue;
       ASSERT_EQ(fast.a[i], start.a[i]);

@@ -5,17 +5,15 @@
 /// - "grid-stencil": a periodic 5-point stencil in SIMD (Highway, dispatched at run time),
 ///   when the operator says it is a periodic grid (DiffusionOperator::periodic_grid), 4 steps
 ///   per sweep of each 64 × 128-cell tile (temporal blocking);
-/// - "mesh-ell": a sliced fixed-width (ELL) copy of M⁻¹L's off-diagonal weights
-///   L_ij / M_i in single precision, in a locality-preserving (reverse Cuthill-McKee) cell
-///   order, the concentrations interleaved per cell (double), the reaction and update in SIMD;
+/// - "mesh-ell": a sliced fixed-width (ELL) copy of M⁻¹L (off-diagonal entries; the
+///   diagonal per row apart) in a locality-preserving (reverse Cuthill-McKee) cell order, the
+///   concentrations interleaved per cell, the reaction and update in SIMD;
 /// - "csr": the sparse product of the stiffness as given (any operator).
 ///
 /// Every kernel computes each cell from the previous step alone, so results do not depend on
-/// the thread count (the same bytes), nor on the SIMD target. "mesh-ell" sums
-/// Σ_j w_ij (u_j - u_i) (the rows of L sum to 0; a uniform state stays exactly uniform) with
-/// its weights rounded to float (relative error ≤ 6e-8; the state and all arithmetic are
-/// double): it agrees with "csr" to ~1e-7 relative; "grid-stencil" rearranges the arithmetic
-/// (fused multiply-adds) and agrees with "csr" to rounding. The step, per cell i,
+/// the thread count (the same bytes), nor on the SIMD target. "mesh-ell" applies M⁻¹ to each
+/// entry instead of to the row's sum, and "grid-stencil" rearranges the arithmetic (fused
+/// multiply-adds): both agree with "csr" to rounding. All in double. The step, per cell i,
 /// with r = M⁻¹ L u and (f, g) the reaction:
 ///   a ← max(a + dt·(f + Da·r_a), floor_a),  b ← max(b + dt·(g + Db·r_b), floor_b),
 /// floors 0 (Meinhardt's b: 1e-6); frozen cells keep their values. NaN stays NaN.
