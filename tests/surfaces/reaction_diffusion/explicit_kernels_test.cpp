@@ -1,7 +1,8 @@
 // The fast explicit kernels against the generic CSR one: the periodic grid stencil agrees to
 // rounding (its arithmetic is rearranged: fused multiply-adds), whether it sweeps several
-// steps per tile or not; the mesh's sliced ELL in reverse Cuthill-McKee order agrees exactly;
-// each gives the same bytes on 1 and 2 threads, and simulate() picks them by itself.
+// steps per tile or not; the mesh's sliced ELL in reverse Cuthill-McKee order agrees to
+// rounding too (the mass is folded into its weights); each gives the same bytes on 1 and 2
+// threads, and simulate() picks them by itself.
 
 #include <gtest/gtest.h>
 
@@ -135,7 +136,7 @@ TEST_P(RdExplicitKernels, GridSweepsGiveTheBitsOfSingleSteps) {
   EXPECT_EQ(a.last_change(), b.last_change());
 }
 
-TEST_P(RdExplicitKernels, MeshEllAgreesWithCsrExactly) {
+TEST_P(RdExplicitKernels, MeshEllAgreesWithCsrToRounding) {
   const Reaction r = reaction_of(GetParam());
   const DiffusionOperator op = irregular_mesh_operator();
   std::vector<double> beta;
@@ -145,8 +146,7 @@ TEST_P(RdExplicitKernels, MeshEllAgreesWithCsrExactly) {
   const Concentrations ell = run(StepKernel::mesh_ell, r, op, beta, {}, start, dt, 60, 1, &name);
   const Concentrations csr = run(StepKernel::csr, r, op, beta, {}, start, dt, 60, 1);
   EXPECT_EQ(name, "mesh-ell");
-  EXPECT_EQ(ell.a, csr.a);
-  EXPECT_EQ(ell.b, csr.b);
+  EXPECT_LT(relative_difference(ell, csr), 1e-13);
   EXPECT_GT(relative_difference(ell, start), 1e-3);
 }
 
@@ -225,14 +225,14 @@ TEST(RdExplicitKernelsChoice, LastChangeIsTheLastStepsLargestChange) {
   std::vector<double> beta;
   const Concentrations start = varied_state(r, op.mass.size(), beta);
   const double dt = stable_dt(r, op);
-  const Concentrations before = run(StepKernel::csr, r, op, beta, {}, start, dt, 9, 1);
-  const Concentrations after = run(StepKernel::csr, r, op, beta, {}, start, dt, 10, 1);
-  double expected = 0.0;
-  for (std::size_t i = 0; i < start.a.size(); ++i) {
-    expected = std::max(
-        {expected, std::abs(after.a[i] - before.a[i]), std::abs(after.b[i] - before.b[i])});
-  }
   for (const StepKernel kernel : {StepKernel::mesh_ell, StepKernel::csr}) {
+    const Concentrations before = run(kernel, r, op, beta, {}, start, dt, 9, 1);
+    const Concentrations after = run(kernel, r, op, beta, {}, start, dt, 10, 1);
+    double expected = 0.0;
+    for (std::size_t i = 0; i < start.a.size(); ++i) {
+      expected = std::max(
+          {expected, std::abs(after.a[i] - before.a[i]), std::abs(after.b[i] - before.b[i])});
+    }
     ExplicitStepper stepper(r, op, beta, {}, kernel);
     stepper.load(start);
     EXPECT_EQ(stepper.last_change(), 0.0);
