@@ -1,6 +1,7 @@
 // `texgen bench mesh`: median wall time of build_atlas() and bake_atlas() on one mesh
 // (default: the Stanford bunny of ../shared/data) into a marble texture set, plus the atlas
-// figures, as a table and optionally JSON (keys atlas_s, bake_s, ...).
+// figures (charts, packing, L2 stretch, seam length), as a table and optionally JSON (keys
+// atlas_s, bake_s, ...).
 
 #include "bench_mesh_command.hpp"
 
@@ -32,6 +33,8 @@ struct BenchMeshOptions {
   std::string mesh = "../shared/data/meshes/stanford-bunny.obj";
   std::string json_path;
   int size = 2048;
+  int padding = surfaces::AtlasOptions{}.padding_texels;
+  bool skip_bake = false;
   int threads = 2;
   int repeats = 5;
 };
@@ -53,6 +56,7 @@ void run_bench_mesh(const BenchMeshOptions& options, const GlobalOptions& global
 
   surfaces::AtlasOptions atlas_options;
   atlas_options.map_size = options.size;
+  atlas_options.padding_texels = options.padding;
   surfaces::SurfaceMesh atlased;
   surfaces::AtlasReport report;
   tbb::task_arena arena(options.threads);
@@ -66,7 +70,7 @@ void run_bench_mesh(const BenchMeshOptions& options, const GlobalOptions& global
   surfaces::AtlasBakeOptions bake_options;
   bake_options.size = options.size;
   std::size_t covered = 0;
-  const double bake_s = bench::median_seconds(options.repeats, [&] {
+  const double bake_s = options.skip_bake ? 0.0 : bench::median_seconds(options.repeats, [&] {
     arena.execute([&] {
       const surfaces::AtlasBake bake = surfaces::bake_atlas(
           field, atlased, bake_options, options.threads, core::Progress::silent());
@@ -89,16 +93,22 @@ void run_bench_mesh(const BenchMeshOptions& options, const GlobalOptions& global
       {"flipped_triangles", report.flipped_triangles},
       {"l2_stretch", report.l2_stretch},
       {"packing_efficiency", report.packing_efficiency},
+      {"seam_length", report.seam_length},
+      {"padding_texels", options.padding},
+      {"texels_per_unit", report.texels_per_unit},
       {"covered_texels", covered},
   };
   std::cout << std::fixed << std::setprecision(3) << "mesh " << options.mesh << ": "
             << input.mesh.n_faces() << " faces, " << options.size << "^2 marble, "
             << options.threads << " threads, median of " << options.repeats << "\n"
             << "  atlas  " << atlas_s << " s  (" << report.charts << " charts, stretch "
-            << report.l2_stretch << ", packing " << report.packing_efficiency << ", "
-            << report.flipped_triangles << " flipped)\n"
-            << "  bake   " << bake_s << " s  (" << covered << " texels covered)\n"
-            << "  total  " << atlas_s + bake_s << " s  (target <= 3 s)\n";
+            << std::setprecision(4) << report.l2_stretch << std::setprecision(3) << ", packing "
+            << report.packing_efficiency << ", seam length " << report.seam_length << ", "
+            << report.flipped_triangles << " flipped, padding " << options.padding << ")\n";
+  if (!options.skip_bake) {
+    std::cout << "  bake   " << bake_s << " s  (" << covered << " texels covered)\n"
+              << "  total  " << atlas_s + bake_s << " s  (target <= 3 s)\n";
+  }
   if (!options.json_path.empty()) {
     core::write_text_file_atomically(options.json_path, result.dump(2) + "\n");
   }
@@ -117,6 +127,10 @@ void register_bench_mesh(CLI::App& bench, const GlobalOptions& global) {
   mesh->add_option("--size", options->size, "Map edge in texels")
       ->check(CLI::Range(16, 16384))
       ->capture_default_str();
+  mesh->add_option("--padding", options->padding, "Atlas padding between charts, texels")
+      ->check(CLI::Range(0, 4096))
+      ->capture_default_str();
+  mesh->add_flag("--skip-bake", options->skip_bake, "Time the atlas only");
   mesh->add_option("--bench-threads", options->threads, "Worker threads for the bake")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();

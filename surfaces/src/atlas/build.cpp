@@ -1,4 +1,5 @@
-// build_atlas(): charts grown, flattened (split and redone until valid), packed, written.
+// build_atlas(): charts grown, their boundaries straightened, flattened (split and redone
+// until valid), merged while the merged charts stay valid, packed, written.
 
 #include <algorithm>
 #include <chrono>
@@ -9,14 +10,11 @@
 #include <string>
 #include <vector>
 
-#include <tbb/parallel_for.h>
-
 #include "atlas/charts.hpp"
 #include "atlas/faces.hpp"
+#include "atlas/flatten.hpp"
 #include "atlas/layout.hpp"
-#include "atlas/lscm.hpp"
-#include "atlas/metrics.hpp"
-#include "atlas/overlap.hpp"
+#include "atlas/merge.hpp"
 #include "atlas/packing.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/surfaces/atlas/uv_atlas.hpp"
@@ -47,50 +45,6 @@ void check_options(const AtlasOptions& o, const std::string& subject) {
   }
 }
 
-// Flattens one chart; false when it has to be split (flipped, folded over itself,
-// over-stretched or unsolvable).
-bool flatten_chart(const detail::AtlasFaces& table, ChartLayout& layout, double max_stretch) {
-  if (layout.faces.size() == 1) {
-    detail::flatten_single_face(table, layout);
-    detail::normalize_chart(table, layout);
-    return true;  // one triangle laid out as itself (or made up) is always valid
-  }
-  if (!detail::flatten_lscm(table, layout)) return false;
-  detail::normalize_chart(table, layout);
-  const detail::ChartQuality quality = detail::measure_chart(table, layout);
-  return quality.finite && quality.flipped == 0 && quality.stretch.l2_stretch() <= max_stretch &&
-         !detail::chart_boundary_crosses_itself(layout);
-}
-
-// Flattens every chart, splitting failures and redoing their parts until all are valid.
-std::vector<ChartLayout> flatten_all(const detail::AtlasFaces& table,
-                                     std::vector<ChartFaces> pending, double max_stretch,
-                                     std::size_t& splits, core::Progress& progress) {
-  std::vector<ChartLayout> done;
-  while (!pending.empty()) {
-    std::vector<ChartLayout> layouts(pending.size());
-    std::vector<char> valid(pending.size(), 0);
-    tbb::parallel_for(std::size_t{0}, pending.size(), [&](std::size_t i) {
-      layouts[i] = detail::make_chart_layout(table, pending[i]);
-      valid[i] = flatten_chart(table, layouts[i], max_stretch) ? 1 : 0;
-    });
-    std::vector<ChartFaces> next;
-    for (std::size_t i = 0; i < pending.size(); ++i) {
-      if (valid[i]) {
-        progress.advance(pending[i].size());
-        done.push_back(std::move(layouts[i]));
-        continue;
-      }
-      ++splits;
-      for (ChartFaces& part : detail::split_chart(table, pending[i])) {
-        next.push_back(std::move(part));
-      }
-    }
-    pending = std::move(next);
-  }
-  return done;
-}
-
 }  // namespace
 
 AtlasReport build_atlas(SurfaceMesh& surface, const AtlasOptions& options,
@@ -103,12 +57,15 @@ AtlasReport build_atlas(SurfaceMesh& surface, const AtlasOptions& options,
 
   std::vector<ChartFaces> charts =
       detail::grow_charts(table, options.max_normal_deviation_deg * std::numbers::pi / 180.0);
+  detail::straighten_boundaries(table, charts);
   for (std::uint32_t f = 0; f < table.faces.size(); ++f) {
     if (table.faces[f].present && table.faces[f].degenerate) charts.push_back({f});
   }
   std::size_t splits = 0;
   std::vector<ChartLayout> layouts =
-      flatten_all(table, std::move(charts), options.max_stretch, splits, progress);
+      detail::flatten_all(table, std::move(charts), options.max_stretch, splits, progress);
+  std::size_t merges = 0;
+  layouts = detail::merge_charts(table, std::move(layouts), options.max_stretch, merges);
 
   const detail::PackResult packed = detail::pack_charts(
       layouts, {options.map_size, options.padding_texels, options.texels_per_unit});
@@ -129,6 +86,7 @@ AtlasReport build_atlas(SurfaceMesh& surface, const AtlasOptions& options,
   AtlasReport report = measure_atlas(surface, options.map_size);
   report.texels_per_unit = packed.texels_per_unit;
   report.splits = splits;
+  report.merges = merges;
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return report;
 }

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <vector>
 
+#include <glm/geometric.hpp>
+
 #include "atlas/metrics.hpp"
 #include "mesh/union_find.hpp"
 #include "texgen/core/error.hpp"
@@ -46,6 +48,7 @@ AtlasReport measure_atlas(const SurfaceMesh& surface, int map_size) {
   std::vector<double> twice_area(n_faces, 0.0);
   std::vector<bool> present(n_faces, false);
   StretchSum stretch;
+  double seam_length = 0.0;  // counted once per edge, from its lower-index face
   std::size_t triangles = 0;
   for (const auto fh : mesh.faces()) {
     const auto f = static_cast<std::size_t>(fh.idx());
@@ -60,8 +63,12 @@ AtlasReport measure_atlas(const SurfaceMesh& surface, int map_size) {
       uv[k] = uv_of(mesh, heh);
       ++k;
       const auto other = mesh.opposite_face_handle(heh);
-      if (other.is_valid() && uv_continuous(mesh, heh)) {
+      if (!other.is_valid()) continue;
+      if (uv_continuous(mesh, heh)) {
         pieces.unite(static_cast<std::uint32_t>(f), static_cast<std::uint32_t>(other.idx()));
+      } else if (static_cast<std::size_t>(other.idx()) > f) {
+        seam_length += glm::length(point_of(mesh, mesh.to_vertex_handle(heh)) -
+                                   point_of(mesh, mesh.from_vertex_handle(heh)));
       }
     }
     twice_area[f] =
@@ -87,6 +94,7 @@ AtlasReport measure_atlas(const SurfaceMesh& surface, int map_size) {
   report.triangles = triangles;
   report.l2_stretch = stretch.l2_stretch();
   report.packing_efficiency = stretch.area_uv();
+  report.seam_length = stretch.area_3d() > 0.0 ? seam_length / std::sqrt(stretch.area_3d()) : 0.0;
   report.map_size = map_size;
   report.texels_per_unit =
       stretch.area_3d() > 0.0 ? map_size * std::sqrt(stretch.area_uv() / stretch.area_3d()) : 0.0;

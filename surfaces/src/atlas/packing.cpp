@@ -20,6 +20,9 @@ namespace {
 // Relative precision of the density search (bisection stops when hi / lo is below).
 constexpr double kDensityPrecision = 1.01;
 constexpr int kMaxAttempts = 64;
+// Densities tried above the bisection's result: limit * (1 + kProbeStep * k), k = 1..kProbesAbove.
+constexpr int kProbesAbove = 4;
+constexpr double kProbeStep = 0.012;
 
 double uv_area(const ChartLayout& chart) {
   double twice = 0.0;
@@ -172,6 +175,18 @@ PackResult pack_charts(std::vector<ChartLayout>& charts, const PackOptions& opti
       best = std::move(attempt);
     } else {
       high = mid;
+    }
+  }
+  // The packer is greedy, so fitting is not monotonic in the density: a second pass probes a
+  // few densities above the bisection's limit and keeps the densest that fits.
+  const double limit = low;
+  for (int step = 1; step <= kProbesAbove && result.attempts < kMaxAttempts; ++step) {
+    const double probe = limit * (1.0 + kProbeStep * step);
+    Attempt attempt = try_density(charts, probe, options);
+    ++result.attempts;
+    if (attempt.fits) {
+      low = probe;
+      best = std::move(attempt);
     }
   }
   apply(charts, best, low, options.map_size);

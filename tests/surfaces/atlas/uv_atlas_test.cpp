@@ -247,6 +247,7 @@ TEST(MeasureAtlas, IdentityLayoutIsIsometricAndFillsTheSquare) {
   EXPECT_NEAR(report.l2_stretch, 1.0, 1e-12);
   EXPECT_NEAR(report.packing_efficiency, 1.0, 1e-12);
   EXPECT_NEAR(report.texels_per_unit, 256.0, 1e-9);
+  EXPECT_EQ(report.seam_length, 0.0);  // one chart: its border is the mesh's, not a seam
 }
 
 TEST(MeasureAtlas, AnisotropicLayoutHasTheAnalyticStretch) {
@@ -272,6 +273,8 @@ TEST(MeasureAtlas, SeparatesChartsAtUvSeams) {
   const AtlasReport report = measure_atlas(cube, 256);
   EXPECT_EQ(report.charts, 6u);  // every cube face maps the whole uv square on its own
   EXPECT_EQ(report.flipped_triangles, 0u);
+  // All 12 edges (side s) are seams, the face diagonals are not: 12 s / sqrt(6 s^2).
+  EXPECT_NEAR(report.seam_length, 12.0 / std::sqrt(6.0), 1e-9);
 }
 
 }  // namespace

@@ -1,9 +1,11 @@
 #pragma once
 /// \file
 /// Automatic UV atlas for meshes without uvs (or to replace them): charts grown from seed
-/// faces, flattened one by one with least-squares conformal maps (LSCM), split and redone
-/// when they come out flipped or over-stretched, then packed into a square map at one common
-/// texel density. Also measures an existing uv layout with the same figures.
+/// faces (their boundaries then straightened), flattened one by one with least-squares
+/// conformal maps (LSCM), split and redone when they come out flipped or over-stretched,
+/// merged with their neighbours while the merged chart still flattens within the limits
+/// (fewer, larger charts: shorter seams), then packed into a square map at one common texel
+/// density. Also measures an existing uv layout with the same figures.
 ///
 /// Figures (the same for build_atlas() and measure_atlas()):
 /// - L2 stretch (Sander et al. 2001): per triangle sqrt((G^2 + g^2) / 2), G and g the singular
@@ -15,6 +17,9 @@
 ///   padding between charts does not count as used).
 /// - flipped triangle: uv signed area <= 0 in a chart whose total uv area is positive (the
 ///   sign flipped for a mirrored chart).
+/// - seam length: total 3D length of the edges whose two faces give either end different uvs,
+///   divided by sqrt(total 3D area) (so independent of the mesh's scale; mesh borders are not
+///   seams).
 ///
 /// Determinism: the same mesh and options give bit-identical uvs whatever the thread count.
 
@@ -50,11 +55,13 @@ struct AtlasReport {
   std::size_t flipped_triangles = 0;  ///< see the file comment; build_atlas() gives 0
   double l2_stretch = 1.0;            ///< area-weighted L2 stretch, >= 1
   double packing_efficiency = 0.0;    ///< total uv area / unit square area, in [0, 1]
+  double seam_length = 0.0;           ///< seam edges' 3D length / sqrt(3D area), >= 0
   /// Map texels per object unit: exact for build_atlas() (one density for all charts),
   /// the area-weighted mean map_size * sqrt(uv area / 3D area) for measure_atlas().
   double texels_per_unit = 0.0;
   int map_size = 0;        ///< map size the figures refer to, texels per side
   std::size_t splits = 0;  ///< build_atlas(): charts split because flipped or stretched
+  std::size_t merges = 0;  ///< build_atlas(): pairs of charts merged after flattening
   double seconds = 0.0;    ///< build_atlas(): wall time; measure_atlas(): 0
 };
 
