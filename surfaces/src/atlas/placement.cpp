@@ -124,6 +124,12 @@ int collision_skip(const BitMask& map, const TurnedFootprint& t, int x, int y) {
   return 0;
 }
 
+// Which turn wins: the one placed lowest, its height counting a quarter as much (lowest top
+// alone, 4 y + h measured on the shared meshes at 1024^2: median packing 0.656 -> 0.671).
+int placement_cost(int y, int height) {
+  return 4 * y + height;
+}
+
 }  // namespace
 
 ChartTurns make_chart_turns(const Footprint& footprint, int padding) {
@@ -169,14 +175,14 @@ bool place_charts(const ChartTurnsOfRank& turns_of, const std::vector<std::size_
     const ChartTurns& turns = turns_of(rank);
     bool found = false;
     Placement best;
-    int best_top = std::numeric_limits<int>::max();
+    int best_cost = std::numeric_limits<int>::max();
     for (int turn = 0; turn < 4; ++turn) {
       const TurnedFootprint& t = turns[static_cast<std::size_t>(turn)];
       const int w = t.mask.width();
       const int h = t.mask.height();
       const int key_length = t.key_end - t.key_begin;
       for (int y = first_open; y + h <= map_size; ++y) {
-        if (y + h >= best_top) break;  // cannot beat the best turn so far
+        if (placement_cost(y, h) >= best_cost) break;  // cannot beat the best turn so far
         bool possible = clear_run[static_cast<std::size_t>(y + t.key_row)] >= key_length;
         for (int r = 0; r < h && possible; ++r) {
           possible =
@@ -199,7 +205,7 @@ bool place_charts(const ChartTurnsOfRank& turns_of, const std::vector<std::size_
         if (hit < 0) continue;
         found = true;
         best = {turn, hit, y};
-        best_top = y + h;
+        best_cost = placement_cost(y, h);
         break;
       }
     }

@@ -1,8 +1,8 @@
 #pragma once
 // Placing chart footprints into the map: a bottom-left bit-mask packer. The map keeps the
-// footprints of placed charts grown by the padding; each new chart goes, in the quarter turn
-// that leaves its top lowest, to the lowest then leftmost position where its own footprint
-// touches none of them, holes between earlier charts included.
+// footprints of placed charts grown by the padding; each new chart goes to the lowest then
+// leftmost position where its own footprint touches none of them, holes between earlier
+// charts included, in the quarter turn whose position has the least 4 * bottom + height.
 
 #include <array>
 #include <cstddef>
