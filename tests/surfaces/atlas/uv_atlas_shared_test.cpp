@@ -3,11 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <iterator>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "surfaces_test_support.hpp"
 #include "texgen/surfaces/atlas/uv_atlas.hpp"
@@ -40,11 +42,13 @@ Atlased atlas_file(const std::filesystem::path& path, const AtlasOptions& option
   std::cout << path.filename().string() << ": " << out.report.triangles << " triangles, "
             << out.report.charts << " charts, " << out.report.flipped_triangles
             << " flipped, stretch " << out.report.l2_stretch << ", packing "
-            << out.report.packing_efficiency << ", " << out.report.texels_per_unit
-            << " texels/unit, " << out.report.splits << " splits, " << out.report.seconds << " s\n";
+            << out.report.packing_efficiency << ", seam length " << out.report.seam_length << ", "
+            << out.report.merges << " merges, " << out.report.texels_per_unit << " texels/unit, "
+            << out.report.splits << " splits, " << out.report.seconds << " s\n";
   ::testing::Test::RecordProperty("charts", std::to_string(out.report.charts));
   ::testing::Test::RecordProperty("stretch", std::to_string(out.report.l2_stretch));
   ::testing::Test::RecordProperty("packing", std::to_string(out.report.packing_efficiency));
+  ::testing::Test::RecordProperty("seam_length", std::to_string(out.report.seam_length));
   ::testing::Test::RecordProperty("seconds", std::to_string(out.report.seconds));
   return out;
 }
@@ -77,7 +81,8 @@ INSTANTIATE_TEST_SUITE_P(Issue3, TargetMesh,
                            return name.substr(0, name.find_first_of("-."));
                          });
 
-// The other meshes: a valid atlas (on a 1024^2 map, to keep the check fast).
+// The other meshes: a valid atlas (on a 1024^2 map with 2 texels of padding, the setting of
+// issue 13, to keep the check fast).
 const char* const kOtherMeshes[] = {
     "blobby_3cc.off", "degtri_sliding.off", "elephant-with-holes.off",
     "fandisk.off",    "knot1.off",          "mesh_with_border.off",
@@ -89,6 +94,7 @@ TEST_P(OtherMesh, GetsAValidAtlas) {
   REQUIRE_SHARED_MESHES();
   AtlasOptions options;
   options.map_size = 1024;
+  options.padding_texels = 2;
   expect_valid(atlas_file(shared_meshes_dir() / GetParam(), options), options);
 }
 
@@ -111,6 +117,29 @@ TEST(UvAtlasShared, EveryMeshInTheFolderIsCovered) {
     EXPECT_TRUE(covered.count(entry.path().filename().string()))
         << entry.path() << " has no atlas test: add it to kOtherMeshes";
   }
+}
+
+// Issue 13: the median seam length (seam edges' 3D length / sqrt(area)) over the shared meshes
+// at 1024^2 with 2 texels of padding stays <= 18 (xatlas's best variant: 18.6; 14.4 before
+// charts were merged, 10.2 after).
+TEST(UvAtlasShared, MedianSeamLengthIsAtMost18) {
+  REQUIRE_SHARED_MESHES();
+  AtlasOptions options;
+  options.map_size = 1024;
+  options.padding_texels = 2;
+  std::vector<double> seams;
+  for (const auto& entry : std::filesystem::directory_iterator(shared_meshes_dir())) {
+    if (entry.path().extension() == ".png") continue;
+    SurfaceMesh mesh = import_mesh(entry.path());
+    mesh.has_uvs = false;
+    seams.push_back(build_atlas(mesh, options, core::Progress::silent()).seam_length);
+  }
+  ASSERT_FALSE(seams.empty());
+  std::sort(seams.begin(), seams.end());
+  const std::size_t n = seams.size();
+  const double median = n % 2 == 1 ? seams[n / 2] : 0.5 * (seams[n / 2 - 1] + seams[n / 2]);
+  std::cout << "median seam length over " << n << " meshes: " << median << "\n";
+  EXPECT_LE(median, 18.0);
 }
 
 TEST(UvAtlasShared, MeasuresSpotsOwnUvs) {
