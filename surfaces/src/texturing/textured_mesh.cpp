@@ -23,9 +23,11 @@ nlohmann::json atlas_json(const AtlasReport& r) {
           {"flipped_triangles", r.flipped_triangles},
           {"l2_stretch", r.l2_stretch},
           {"packing_efficiency", r.packing_efficiency},
+          {"seam_length", r.seam_length},
           {"texels_per_unit", r.texels_per_unit},
           {"map_size", r.map_size},
           {"splits", r.splits},
+          {"merges", r.merges},
           {"seconds", r.seconds}};
 }
 
