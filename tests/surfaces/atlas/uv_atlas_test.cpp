@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -141,6 +142,23 @@ TEST(UvAtlas, ClosedSphereNeedsSeveralChartsAndKeepsStretchLow) {
   const AtlasReport report = build_atlas(surface, small_map(), core::Progress::silent());
   EXPECT_GT(report.charts, 1u);
   EXPECT_LE(report.l2_stretch, 1.15);
+}
+
+// Grown with a tight normal limit (10 degrees), the sphere's charts are small and far below
+// the stretch limit; merging joins neighbours while the merged chart stays valid.
+TEST(UvAtlas, SmallChartsAreMergedWithinTheStretchLimitWithoutOverlap) {
+  SurfaceMesh surface = without_uvs(make_uv_sphere(24, 48));
+  AtlasOptions options = small_map();
+  options.max_normal_deviation_deg = 10.0;
+  const AtlasReport report = build_atlas(surface, options, core::Progress::silent());
+  std::cout << report.charts << " charts, " << report.merges << " merges, seam length "
+            << report.seam_length << ", stretch " << report.l2_stretch << "\n";
+  EXPECT_GT(report.merges, 0u);
+  EXPECT_EQ(report.flipped_triangles, 0u);
+  EXPECT_LE(report.l2_stretch, small_map().max_stretch);
+  const AtlasCheck check = check_atlas(surface, kMapSize, small_map().padding_texels);
+  EXPECT_EQ(check.shared_texels, 0u);
+  EXPECT_EQ(check.padding_breaches, 0u);
 }
 
 TEST(UvAtlas, FixedDensityIsHonoured) {
