@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -143,6 +144,23 @@ TEST(UvAtlas, ClosedSphereNeedsSeveralChartsAndKeepsStretchLow) {
   EXPECT_LE(report.l2_stretch, 1.15);
 }
 
+// Grown with a tight normal limit (10 degrees), the sphere's charts are small and far below
+// the stretch limit; merging joins neighbours while the merged chart stays valid.
+TEST(UvAtlas, SmallChartsAreMergedWithinTheStretchLimitWithoutOverlap) {
+  SurfaceMesh surface = without_uvs(make_uv_sphere(24, 48));
+  AtlasOptions options = small_map();
+  options.max_normal_deviation_deg = 10.0;
+  const AtlasReport report = build_atlas(surface, options, core::Progress::silent());
+  std::cout << report.charts << " charts, " << report.merges << " merges, seam length "
+            << report.seam_length << ", stretch " << report.l2_stretch << "\n";
+  EXPECT_GT(report.merges, 0u);
+  EXPECT_EQ(report.flipped_triangles, 0u);
+  EXPECT_LE(report.l2_stretch, small_map().max_stretch);
+  const AtlasCheck check = check_atlas(surface, kMapSize, small_map().padding_texels);
+  EXPECT_EQ(check.shared_texels, 0u);
+  EXPECT_EQ(check.padding_breaches, 0u);
+}
+
 TEST(UvAtlas, FixedDensityIsHonoured) {
   // A lone planar quad is laid out isometrically, so uv lengths are 3D lengths x density.
   SurfaceMesh surface = without_uvs(flat_grid(1));
@@ -247,6 +265,7 @@ TEST(MeasureAtlas, IdentityLayoutIsIsometricAndFillsTheSquare) {
   EXPECT_NEAR(report.l2_stretch, 1.0, 1e-12);
   EXPECT_NEAR(report.packing_efficiency, 1.0, 1e-12);
   EXPECT_NEAR(report.texels_per_unit, 256.0, 1e-9);
+  EXPECT_EQ(report.seam_length, 0.0);  // one chart: its border is the mesh's, not a seam
 }
 
 TEST(MeasureAtlas, AnisotropicLayoutHasTheAnalyticStretch) {
@@ -272,6 +291,8 @@ TEST(MeasureAtlas, SeparatesChartsAtUvSeams) {
   const AtlasReport report = measure_atlas(cube, 256);
   EXPECT_EQ(report.charts, 6u);  // every cube face maps the whole uv square on its own
   EXPECT_EQ(report.flipped_triangles, 0u);
+  // All 12 edges (side s) are seams, the face diagonals are not: 12 s / sqrt(6 s^2).
+  EXPECT_NEAR(report.seam_length, 12.0 / std::sqrt(6.0), 1e-9);
 }
 
 }  // namespace
