@@ -5,6 +5,8 @@
 #include <unistd.h>
 
 #include <array>
+#include <cctype>
+#include <cmath>
 #include <cstdio>
 
 #include "texgen/core/error.hpp"
@@ -55,6 +57,52 @@ void require_image_memory(const std::string& subject, int width, int height, int
                  "its header declares " + size + " pixels of " + std::to_string(channels) +
                      " channel" + (channels == 1 ? "" : "s"),
                  bytes);
+}
+
+std::uint64_t parse_memory_size(const std::string& text) {
+  const auto refuse = [&text] {
+    return Error("--max-memory " + text,
+                 "must be a size such as 2G, 512M or 800000000 (bytes; K, M, G, T are powers of "
+                 "1024), at least 1M");
+  };
+  std::size_t end = 0;
+  long double number = 0.0L;
+  try {
+    number = std::stold(text, &end);
+  } catch (const std::exception&) {
+    throw refuse();
+  }
+  if (text.empty() || !std::isdigit(static_cast<unsigned char>(text.front()))) throw refuse();
+  std::string unit = text.substr(end);
+  for (char& c : unit) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  long double scale = 1.0L;
+  const std::string prefixes = "KMGT";
+  if (!unit.empty() && prefixes.find(unit.front()) != std::string::npos) {
+    for (std::size_t i = 0; i <= prefixes.find(unit.front()); ++i) scale *= 1024.0L;
+    unit.erase(0, 1);
+    if (unit == "IB" || unit == "B") unit.clear();
+  } else if (unit == "B") {
+    unit.clear();
+  }
+  const long double bytes = number * scale;
+  if (!unit.empty() || !std::isfinite(bytes) || bytes < 1024.0L * 1024.0L || bytes > 1e19L) {
+    throw refuse();
+  }
+  return static_cast<std::uint64_t>(bytes);
+}
+
+void require_within_memory_limit(const std::string& job, long double bytes, std::uint64_t limit,
+                                 const std::string& hint) {
+  if (limit == 0 || bytes <= static_cast<long double>(limit)) return;
+  throw Error(job, "would need about " + memory_text(bytes) + ", over --max-memory " +
+                       memory_text(static_cast<long double>(limit)) + "; " + hint);
+}
+
+long double texture_set_peak_bytes(long double width, long double height) {
+  // Float maps: colour 3, height 1, normal 3 channels; encoded while writing: 8-bit colour
+  // and normal, 16-bit height; 2 bytes a pixel for the encoders' and zlib's buffers.
+  constexpr long double kBytesPerPixel = (3 + 1 + 3) * 4 + 3 + 2 + 3 + 2;
+  return kProgramBaseBytes + kBytesPerPixel * width * height;
 }
 
 }  // namespace texgen::core

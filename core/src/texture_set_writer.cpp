@@ -155,7 +155,7 @@ void stage_texture_set(const TextureSet& set, StagedFiles& staged) {
   const std::string manifest_name = set.name + ".json";
   const std::string manifest_text =
       manifest.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-  detail::write_text_file(manifest_text, staged.stage(manifest_name),
+  detail::write_text_file(manifest_text, staged.stage(manifest_name, StagedRole::marker),
                           staged.final_path(manifest_name));
 }
 

@@ -37,5 +37,38 @@ TEST(MemoryBudget, WhatFitsPassesAndWhatCannotIsRefusedWithTheFigure) {
   }
 }
 
+TEST(MemoryBudget, LimitSizesParseWithBinaryUnitsAndBadOnesAreRefused) {
+  EXPECT_EQ(parse_memory_size("2G"), 2ull << 30);
+  EXPECT_EQ(parse_memory_size("512M"), 512ull << 20);
+  EXPECT_EQ(parse_memory_size("512mb"), 512ull << 20);
+  EXPECT_EQ(parse_memory_size("1.5GiB"), 3ull << 29);
+  EXPECT_EQ(parse_memory_size("2048k"), 2ull << 20);
+  EXPECT_EQ(parse_memory_size("800000000"), 800000000ull);
+  for (const char* bad : {"", "G", "-2G", "2X", "2 G", "64k", "nan", "1e30", "0"}) {
+    EXPECT_THROW(parse_memory_size(bad), Error) << bad;
+  }
+}
+
+TEST(MemoryBudget, OverTheLimitIsRefusedWithBothFiguresAndTheHint) {
+  EXPECT_NO_THROW(require_within_memory_limit("job", 1e9L, 0, "hint"));  // 0: no limit
+  EXPECT_NO_THROW(require_within_memory_limit("job", 1e9L, 2ull << 30, "hint"));
+  try {
+    require_within_memory_limit("texgen solid --size 16384", 5.2L * (1ull << 30), 2ull << 30,
+                                "use --size 8192 or raise --max-memory");
+    FAIL() << "accepted";
+  } catch (const Error& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "texgen solid --size 16384 (would need about 5.2 GiB, over --max-memory 2.0 GiB; "
+              "use --size 8192 or raise --max-memory)");
+  }
+}
+
+TEST(MemoryBudget, TextureSetEstimateGrowsWithThePixelsAndKeepsTheProgramAllowance) {
+  EXPECT_GE(texture_set_peak_bytes(1, 1), kProgramBaseBytes);
+  EXPECT_NEAR(static_cast<double>(texture_set_peak_bytes(2048, 2048) - kProgramBaseBytes),
+              4.0 * static_cast<double>(texture_set_peak_bytes(1024, 1024) - kProgramBaseBytes),
+              1.0);
+}
+
 }  // namespace
 }  // namespace texgen::core

@@ -13,6 +13,8 @@ namespace texgen::cli {
 struct GlobalOptions {
   bool quiet = false;  ///< --quiet: no progress on stderr
   int threads = 0;     ///< --threads N: worker threads, 0 = all cores
+  /// --max-memory SIZE as given ("2G"); empty = no limit. See require_memory_limit().
+  std::string max_memory_text;
   /// The program's arguments as given (argv), recorded in manifests.
   std::vector<std::string> command_line;
 };

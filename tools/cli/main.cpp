@@ -5,6 +5,8 @@
 // inlined here (a bare `CLI::App` with one flag is enough to trigger it).
 #pragma GCC diagnostic ignored "-Wnull-dereference"
 
+#include <signal.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -14,6 +16,8 @@
 #include <CLI/CLI.hpp>
 
 #include "global_options.hpp"
+#include "texgen/core/error.hpp"
+#include "texgen/core/memory_budget.hpp"
 
 namespace {
 
@@ -53,6 +57,9 @@ std::string parse_error_message(const CLI::App& app, const CLI::ParseError& erro
 
 int main(int argc, char** argv) {
   using namespace texgen::cli;
+  // Past a file size limit (ulimit -f) a write fails with EFBIG and is reported like any other
+  // failed write, instead of the signal killing the program with its files half-written.
+  ::signal(SIGXFSZ, SIG_IGN);
   GlobalOptions global;
   for (int i = 0; i < argc; ++i) {
     global.command_line.emplace_back(argv[i] != nullptr ? argv[i] : "");
@@ -65,6 +72,18 @@ int main(int argc, char** argv) {
   app.add_option("--threads", global.threads, "Worker threads (0 = all cores)")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();
+  app.add_option("--max-memory", global.max_memory_text,
+                 "Refuse work whose estimated peak memory exceeds SIZE (e.g. 2G, 512M; "
+                 "K/M/G/T are powers of 1024; default: no limit)")
+      ->type_name("SIZE")
+      ->check([](const std::string& text) {
+        try {
+          texgen::core::parse_memory_size(text);
+        } catch (const texgen::core::Error& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      });
   app.require_subcommand(1);
   app.fallthrough();
 

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "memory_limit.hpp"
 #include "mtl_option.hpp"
 #include "output_folder.hpp"
 #include "run_manifest.hpp"
@@ -88,6 +89,15 @@ void run_mesh_texture(const MeshTextureRequest& request, const GlobalOptions& gl
   SolidFieldChoice choice = resolve_solid_field(field_request, 0.0, "texgen mesh");
 
   surfaces::SurfaceMesh mesh = load_mesh(request);
+  const std::size_t triangles = mesh.mesh.n_faces();
+  const std::size_t max_triangles = surfaces::DisplaceOptions{}.max_triangles;
+  require_memory_limit(global,
+                       "texgen mesh --size " + std::to_string(request.size) +
+                           (request.displace ? " --displace" : ""),
+                       request.size, "--size", [&](int size) {
+                         return surfaces::textured_mesh_peak_bytes(size, triangles,
+                                                                   request.displace, max_triangles);
+                       });
   const std::string stem = !request.name.empty() ? request.name
                            : request.file.empty()
                                ? std::string("torus")

@@ -4,6 +4,7 @@
 
 #include <system_error>
 
+#include "texgen/core/staged_files.hpp"
 #include "texgen/core/texture_set.hpp"
 
 namespace texgen::cli {
@@ -24,6 +25,7 @@ OutputFolder::OutputFolder(const std::filesystem::path& dir) {
     created_.clear();  // nothing of ours to remove: the folder could not be made
     throw;
   }
+  core::recover_output_folder(dir);  // what killed runs left, before this run adds to it
 }
 
 OutputFolder::~OutputFolder() {

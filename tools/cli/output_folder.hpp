@@ -10,8 +10,9 @@ namespace texgen::cli {
 
 class OutputFolder {
  public:
-  /// Creates `dir` and any missing parents and checks that files can be created in it.
-  /// Throws core::Error naming the folder and the reason.
+  /// Creates `dir` and any missing parents and checks that files can be created in it, then
+  /// cleans up after killed runs (core::recover_output_folder). Throws core::Error naming the
+  /// folder and the reason.
   explicit OutputFolder(const std::filesystem::path& dir);
   /// Unless keep() was called, removes the folders this object created, if still empty.
   ~OutputFolder();

@@ -18,6 +18,7 @@
 #include <glm/geometric.hpp>
 
 #include "global_options.hpp"
+#include "memory_limit.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/core/memory_budget.hpp"
 #include "texgen/core/progress.hpp"
@@ -26,6 +27,7 @@
 #include "texgen/core/texture_set_reader.hpp"
 #include "texgen/procedural/solid.hpp"
 #include "texgen/surfaces/io/import.hpp"
+#include "texgen/surfaces/preview/memory.hpp"
 #include "texgen/surfaces/preview/output.hpp"
 #include "texgen/surfaces/preview/render.hpp"
 
@@ -211,6 +213,7 @@ void run_preview(const PreviewRequest& request, const GlobalOptions& global) {
   const fs::path output(request.output);
   surfaces::check_preview_path(output);
   core::require_writable_destination(output);
+  core::recover_output_folder(output.has_parent_path() ? output.parent_path() : fs::path("."));
   const ImageSize size = parse_size(request.size);
   if (request.turntable < 0 || request.turntable > 3600) {
     throw core::Error("--turntable " + std::to_string(request.turntable), "must be 1..3600 frames");
@@ -284,8 +287,10 @@ void run_preview(const PreviewRequest& request, const GlobalOptions& global) {
     settings.aovs = {};
   }
   std::vector<Shot> shots;
+  std::size_t triangles = 0;
   for (const std::string& name : meshes) {
     const surfaces::SurfaceMesh mesh = load_mesh(name, std::max(size.width, size.height));
+    triangles += mesh.mesh.n_faces();
     if (!mesh.has_uvs && !request.direct) {
       throw core::Error("mesh " + (name == "sphere" || name == "plane" ? name : mesh.source),
                         "has no uvs: run `texgen mesh` first or use --direct");
@@ -293,6 +298,19 @@ void run_preview(const PreviewRequest& request, const GlobalOptions& global) {
     Shot shot{std::make_unique<surfaces::PreviewScene>(mesh)};
     shots.push_back(std::move(shot));
   }
+  const int aov_count = settings.aovs.normal + settings.aovs.uv + settings.aovs.depth +
+                        settings.aovs.albedo;
+  require_memory_limit(
+      global, "texgen preview --size " + request.size, std::max(size.width, size.height), "--size",
+      [&](int across) {
+        const double scale = static_cast<double>(across) / std::max(size.width, size.height);
+        return surfaces::preview_peak_bytes(
+            std::max(1, static_cast<int>(size.width * scale)),
+            std::max(1, static_cast<int>(size.height * scale)),
+            std::max(1, request.turntable) * static_cast<int>(meshes.size()), aov_count,
+            set ? static_cast<long double>(set->basecolor.spec().image_pixels()) : 0.0L,
+            triangles);
+      });
 
   const int frames = request.turntable > 0 ? request.turntable : 1;
   std::vector<surfaces::PreviewFrame> rendered;

@@ -1,6 +1,7 @@
 // `texgen solid <pattern>`: a solid texture (marble, granite, wood, ...) baked over a 2D
 // tile and written as a texture set.
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -16,12 +17,14 @@
 #include <tbb/task_arena.h>
 
 #include "global_options.hpp"
+#include "memory_limit.hpp"
 #include "output_folder.hpp"
 #include "pattern_help.hpp"
 #include "region_option.hpp"
 #include "run_manifest.hpp"
 #include "solid_field_options.hpp"
 #include "texgen/core/error.hpp"
+#include "texgen/core/memory_budget.hpp"
 #include "texgen/core/progress.hpp"
 #include "texgen/core/texture_set.hpp"
 #include "texgen/core/tile_domain.hpp"
@@ -112,6 +115,13 @@ void run_solid(const SolidRequest& request, const GlobalOptions& global) {
   } else {
     domain.region = core::PixelRegion{0, 0, request.size, request.size};
   }
+
+  const core::PixelRegion region = domain.region;
+  require_memory_limit(global, "texgen solid --size " + std::to_string(request.size), request.size,
+                       "--size", [&](int size) {
+                         return core::texture_set_peak_bytes(std::min(region.width, size),
+                                                             std::min(region.height, size));
+                       });
 
   const auto setup_start = std::chrono::steady_clock::now();
   SolidFieldRequest field_request = request.field;

@@ -1,8 +1,10 @@
 #pragma once
 /// \file
-/// Refusing inputs whose declared size cannot fit in this machine's memory, before anything
-/// is allocated for them: a header that promises more than the machine holds is either
-/// broken or hostile, and reading on would end in std::bad_alloc or the OOM killer.
+/// Refusing work that cannot fit in memory before anything is allocated for it: inputs whose
+/// declared size exceeds this machine's memory (a header that promises more than the machine
+/// holds is either broken or hostile, and reading on would end in std::bad_alloc or the OOM
+/// killer), and jobs whose estimated peak exceeds a user's limit (--max-memory). The
+/// estimates are conservative; docs/reliability.md compares them with measured peaks.
 
 #include <cstdint>
 #include <string>
@@ -25,5 +27,22 @@ void require_memory(const std::string& subject, const std::string& what, long do
 /// sizes need nothing: the reader refuses those itself.
 void require_image_memory(const std::string& subject, int width, int height, int depth,
                           int channels);
+
+/// "2G", "512M", "1.5GiB", "64k", "800000000": bytes, with K, M, G, T as powers of 1024 (an
+/// optional "B" or "iB" after them). Throws core::Error naming the text and the valid form.
+std::uint64_t parse_memory_size(const std::string& text);
+
+/// Throws core::Error(job, "would need about <bytes>, over --max-memory <limit>; <hint>")
+/// when `bytes` exceed `limit`; a limit of 0 is no limit.
+void require_within_memory_limit(const std::string& job, long double bytes, std::uint64_t limit,
+                                 const std::string& hint);
+
+/// Peak bytes of baking a width x height tile into a texture set (float colour, height and
+/// normal) and writing it (the encoded maps, written in parallel), plus a fixed allowance
+/// for the program itself.
+long double texture_set_peak_bytes(long double width, long double height);
+
+/// The fixed allowance in every estimate: the program, its libraries and thread stacks.
+inline constexpr long double kProgramBaseBytes = 160.0L * 1024.0L * 1024.0L;
 
 }  // namespace texgen::core

@@ -27,6 +27,13 @@ namespace texgen::surfaces {
 /// The textured-mesh file formats.
 enum class MeshFormat { obj, gltf, ply };
 
+/// Conservative peak bytes of texture_mesh() + stage_textured_mesh() for a `map_size`^2 map
+/// and a mesh of `triangles` faces (with `displace`, the refinement's triangle cap instead),
+/// program included: the texture set and bake buffers per texel, mesh, atlas and exported
+/// text per triangle. docs/reliability.md compares it with measured peaks.
+long double textured_mesh_peak_bytes(int map_size, std::size_t triangles, bool displace,
+                                     std::size_t max_triangles);
+
 /// "obj", "gltf" or "ply" -> the format; throws core::Error listing the valid ones.
 MeshFormat parse_mesh_format(const std::string& name);
 const char* mesh_format_extension(MeshFormat format);  ///< ".obj", ".gltf", ".ply"
