@@ -25,7 +25,9 @@ namespace {
 /// Distinguishes the stage folders of concurrent writers inside one process.
 std::atomic<unsigned> staged_counter{0};
 
-const char* subfolder(StagedRole role) { return role == StagedRole::marker ? "markers" : "parts"; }
+const char* subfolder(StagedRole role) {
+  return role == StagedRole::marker ? "markers" : "parts";
+}
 
 /// fsync of a file or folder; returns errno, 0 on success.
 int flush_to_disk(const fs::path& path, bool folder) {
@@ -84,7 +86,9 @@ pid_t pid_in_name(const std::string& name, const std::string& prefix) {
   return static_cast<pid_t>(std::stol(rest.substr(0, dash)));
 }
 
-bool process_alive(pid_t pid) { return pid == ::getpid() || ::kill(pid, 0) == 0 || errno == EPERM; }
+bool process_alive(pid_t pid) {
+  return pid == ::getpid() || ::kill(pid, 0) == 0 || errno == EPERM;
+}
 
 }  // namespace
 
@@ -181,9 +185,8 @@ void StagedFiles::commit() {
                   std::string("cannot flush the written file to disk: ") + std::strerror(flushed));
     }
   }
-  for (const fs::path& folder :
-       {stage_dir_ / subfolder(StagedRole::part), stage_dir_ / subfolder(StagedRole::marker),
-        stage_dir_}) {
+  for (const fs::path& folder : {stage_dir_ / subfolder(StagedRole::part),
+                                 stage_dir_ / subfolder(StagedRole::marker), stage_dir_}) {
     if (const int flushed = flush_to_disk(folder, true); flushed != 0) {
       throw Error(dir_.string(),
                   std::string("cannot flush the stage folder to disk: ") + std::strerror(flushed));

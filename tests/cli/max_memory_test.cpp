@@ -78,7 +78,8 @@ long double measured_peak(const Sandbox& sandbox, const std::vector<std::string>
   if (pid == 0) {
     if (::chdir(sandbox.work().c_str()) != 0) ::_exit(127);
     std::vector<char*> argv{const_cast<char*>(TEXGEN_EXE)};
-    for (const std::string& argument : arguments) argv.push_back(const_cast<char*>(argument.c_str()));
+    for (const std::string& argument : arguments)
+      argv.push_back(const_cast<char*>(argument.c_str()));
     argv.push_back(nullptr);
     ::execv(TEXGEN_EXE, argv.data());
     ::_exit(127);

@@ -16,9 +16,9 @@ void require_memory_limit(const GlobalOptions& global, const std::string& job, i
   int fitting = 1;
   while (fitting * 2 < size) fitting *= 2;
   while (fitting >= 1 && bytes(fitting) > static_cast<long double>(limit)) fitting /= 2;
-  const std::string hint = fitting >= 1 ? "use " + size_flag + " " + std::to_string(fitting) +
-                                              " or raise --max-memory"
-                                        : std::string("raise --max-memory");
+  const std::string hint =
+      fitting >= 1 ? "use " + size_flag + " " + std::to_string(fitting) + " or raise --max-memory"
+                   : std::string("raise --max-memory");
   core::require_within_memory_limit(job, needed, limit, hint);
 }
 

@@ -298,8 +298,8 @@ void run_preview(const PreviewRequest& request, const GlobalOptions& global) {
     Shot shot{std::make_unique<surfaces::PreviewScene>(mesh)};
     shots.push_back(std::move(shot));
   }
-  const int aov_count = settings.aovs.normal + settings.aovs.uv + settings.aovs.depth +
-                        settings.aovs.albedo;
+  const int aov_count =
+      settings.aovs.normal + settings.aovs.uv + settings.aovs.depth + settings.aovs.albedo;
   require_memory_limit(
       global, "texgen preview --size " + request.size, std::max(size.width, size.height), "--size",
       [&](int across) {
@@ -308,8 +308,7 @@ void run_preview(const PreviewRequest& request, const GlobalOptions& global) {
             std::max(1, static_cast<int>(size.width * scale)),
             std::max(1, static_cast<int>(size.height * scale)),
             std::max(1, request.turntable) * static_cast<int>(meshes.size()), aov_count,
-            set ? static_cast<long double>(set->basecolor.spec().image_pixels()) : 0.0L,
-            triangles);
+            set ? static_cast<long double>(set->basecolor.spec().image_pixels()) : 0.0L, triangles);
       });
 
   const int frames = request.turntable > 0 ? request.turntable : 1;

@@ -8,9 +8,10 @@ namespace texgen::surfaces {
 
 long double preview_peak_bytes(int width, int height, int frames, int aovs, long double set_texels,
                                std::size_t triangles) {
-  // Per pixel and frame: the float colour frame, and while one is written its float copy and
-  // its 8-bit encoding; per AOV pixel a float RGB image.
-  constexpr long double kBytesPerPixel = 12.0L;
+  // Per pixel and frame: the float colour frame and the renderer's per-tile buffers, and while
+  // one is written its float copy and its 8-bit encoding; per AOV pixel a float RGB image.
+  // Measured: 27.3 bytes a pixel between 1024^2 and 4096^2 (docs/reliability.md).
+  constexpr long double kBytesPerPixel = 16.0L;
   constexpr long double kWriteBytesPerPixel = 12.0L + 3.0L;
   constexpr long double kAovBytesPerPixel = 12.0L;
   // Per texel of the set: its float maps as read (7 channels) and their mip pyramids (4/3).
