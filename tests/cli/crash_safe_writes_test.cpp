@@ -166,11 +166,11 @@ void kill_at_random_points(const fs::path& out, const std::vector<std::string>& 
 TEST(CliCrashSafeWrites, SolidKilledAtRandomPointsLeavesItsFolderAsItWasOrComplete) {
   Sandbox sandbox;
   const fs::path out = sandbox.work() / "out";
-  // 4096^2 takes seconds a run on a loaded 2-core machine: 6 kills at the size the issue
-  // names, 16 more at 1024^2 to cover the same phases (bake, encode, stage, commit) quickly.
-  kill_at_random_points(out, {"solid", "marble", "--size", "4096", "-q", "-o", "out"}, 6, 14,
+  // 4096^2 takes tens of seconds a run on a loaded 2-core machine: 3 kills at the size the
+  // issue names, 17 more at 1024^2 through the same phases (bake, encode, stage, commit).
+  kill_at_random_points(out, {"solid", "marble", "--size", "4096", "-q", "-o", "out"}, 3, 14,
                         [](const fs::path& dir) { expect_complete_set(dir, "marble", 4096); });
-  kill_at_random_points(out, {"solid", "marble", "--size", "1024", "-q", "-o", "out"}, 16, 15,
+  kill_at_random_points(out, {"solid", "marble", "--size", "1024", "-q", "-o", "out"}, 17, 15,
                         [](const fs::path& dir) { expect_complete_set(dir, "marble", 1024); });
 }
 

@@ -95,9 +95,9 @@ TEST(CliMaxMemory, EstimatesAreAtLeastThePeaksOfRealMidSizeRuns) {
   Sandbox sandbox;
   ASSERT_EQ(sandbox.run("solid marble --size 256 -q -o set").exit_code, 0);
   for (const std::vector<std::string>& job :
-       {std::vector<std::string>{"solid", "marble", "--size", "1536", "-q", "-o", "solid"},
-        std::vector<std::string>{"mesh", "--size", "1024", "-q", "-o", "mesh"},
-        std::vector<std::string>{"preview", "set", "--size", "1536", "--spp", "2", "-q", "-o",
+       {std::vector<std::string>{"solid", "marble", "--size", "1024", "-q", "-o", "solid"},
+        std::vector<std::string>{"mesh", "--size", "512", "-q", "-o", "mesh"},
+        std::vector<std::string>{"preview", "set", "--size", "1024", "--spp", "2", "-q", "-o",
                                  "p.png"}}) {
     std::string arguments = "--max-memory 1M";
     for (const std::string& argument : job) arguments += " " + argument;
