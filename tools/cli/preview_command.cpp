@@ -18,6 +18,7 @@
 #include <glm/geometric.hpp>
 
 #include "global_options.hpp"
+#include "memory_limit.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/core/memory_budget.hpp"
 #include "texgen/core/progress.hpp"
@@ -25,6 +26,7 @@
 #include "texgen/core/text_file.hpp"
 #include "texgen/core/texture_set_reader.hpp"
 #include "texgen/surfaces/io/import.hpp"
+#include "texgen/surfaces/preview/memory.hpp"
 #include "texgen/surfaces/preview/output.hpp"
 #include "texgen/surfaces/preview/projection/choice.hpp"
 #include "texgen/surfaces/preview/render.hpp"
@@ -210,6 +212,7 @@ void run_preview(const PreviewRequest& request, const GlobalOptions& global) {
   const fs::path output(request.output);
   surfaces::check_preview_path(output);
   core::require_writable_destination(output);
+  core::recover_output_folder(output.has_parent_path() ? output.parent_path() : fs::path("."));
   const ImageSize size = parse_size(request.size);
   if (request.turntable < 0 || request.turntable > 3600) {
     throw core::Error("--turntable " + std::to_string(request.turntable), "must be 1..3600 frames");
@@ -270,8 +273,10 @@ void run_preview(const PreviewRequest& request, const GlobalOptions& global) {
   }
   std::vector<Shot> shots;
   bool need_maps = false;
+  std::size_t triangles = 0;
   for (const std::string& name : meshes) {
     const surfaces::SurfaceMesh mesh = load_mesh(name, std::max(size.width, size.height));
+    triangles += mesh.mesh.n_faces();
     const bool builtin = name == "sphere" || name == "plane";
     Shot shot;
     shot.scene = std::make_unique<surfaces::PreviewScene>(mesh);
@@ -292,13 +297,27 @@ void run_preview(const PreviewRequest& request, const GlobalOptions& global) {
     need_maps = need_maps || shot.projection != surfaces::Projection::direct;
     shots.push_back(std::move(shot));
   }
+  std::optional<core::TextureSet> set;
   std::optional<surfaces::PreviewMaps> maps;
   if (need_maps) {
-    maps.emplace(core::read_texture_set(manifest_path));
+    set.emplace(core::read_texture_set(manifest_path));
+    maps.emplace(*set);
     for (Shot& shot : shots) {
       if (shot.projection != surfaces::Projection::direct) shot.surface.maps = &*maps;
     }
   }
+  const int aov_count =
+      settings.aovs.normal + settings.aovs.uv + settings.aovs.depth + settings.aovs.albedo;
+  require_memory_limit(
+      global, "texgen preview --size " + request.size, std::max(size.width, size.height), "--size",
+      [&](int across) {
+        const double scale = static_cast<double>(across) / std::max(size.width, size.height);
+        return surfaces::preview_peak_bytes(
+            std::max(1, static_cast<int>(size.width * scale)),
+            std::max(1, static_cast<int>(size.height * scale)),
+            std::max(1, request.turntable) * static_cast<int>(meshes.size()), aov_count,
+            set ? static_cast<long double>(set->basecolor.spec().image_pixels()) : 0.0L, triangles);
+      });
 
   const int frames = request.turntable > 0 ? request.turntable : 1;
   std::vector<surfaces::PreviewFrame> rendered;
