@@ -11,9 +11,15 @@ endif()
 
 option(TEXGEN_BUILD_TESTS "Build the unit and CLI tests" ON)
 option(TEXGEN_WERROR "Treat warnings as errors" OFF)
+# libFuzzer harnesses of the readers of outside data (tests/fuzz; needs clang, see the `fuzz`
+# preset): every target is built with ASan + UBSan and libFuzzer's coverage instrumentation.
+option(TEXGEN_FUZZ "Build the fuzzing harnesses (clang only)" OFF)
 
 include(cmake/Dependencies.cmake)
 include(cmake/Warnings.cmake)
+if(TEXGEN_FUZZ)
+  include(cmake/Fuzzing.cmake)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(procedural)
@@ -24,4 +30,7 @@ add_subdirectory(tools)
 if(TEXGEN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(TEXGEN_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

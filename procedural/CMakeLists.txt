@@ -12,4 +12,4 @@ target_compile_definitions(texgen_procedural PRIVATE
 # The gradient kernels at -O3 in optimised builds (same bits: no fast-math, no contraction):
 # +10% on `texgen bench noise` batch figures, measured against -O2 in the same session.
 set_source_files_properties(src/noise_kernels_gradient.cpp PROPERTIES
-  COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug>>:-O3>")
+  COMPILE_OPTIONS "$<$<NOT:$<CONFIG:Debug,Fuzz>>:-O3>")

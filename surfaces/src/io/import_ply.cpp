@@ -40,7 +40,8 @@ class PlyBody {
 
   std::uint64_t count(PlyType type) {
     const double v = value(type);
-    if (!(v >= 0.0) || v != static_cast<double>(static_cast<std::uint64_t>(v))) {
+    // 2^64 and beyond (an ASCII "1e30") do not convert to a count: refuse before the cast.
+    if (!(v >= 0.0 && v < 18446744073709551616.0) || v != std::floor(v)) {
       fail(path_, location + ": list length " + number_text(v) + " is not a count");
     }
     return static_cast<std::uint64_t>(v);
@@ -226,6 +227,7 @@ class PlyReader {
   }
 
   void skip(const PlyElement& element) {
+    if (element.properties.empty()) return;  // nothing to read, however large its count
     std::vector<double> list;
     for (std::uint64_t i = 0; i < element.count; ++i) {
       body_.location =

@@ -1,6 +1,8 @@
 #include "io/ply_header.hpp"
 
+#include <algorithm>
 #include <optional>
+#include <string>
 
 #include "io/import_text.hpp"
 
@@ -36,6 +38,14 @@ long double minimum_element_bytes(const PlyElement& element, PlyFormat format) {
 
 void check_surface(const std::filesystem::path& path, const PlyHeader& header,
                    std::size_t file_size) {
+  for (const char* name : {"vertex", "face"}) {
+    const auto n = std::count_if(header.elements.begin(), header.elements.end(),
+                                 [&](const PlyElement& e) { return e.name == name; });
+    if (n > 1) {
+      fail(path, "the PLY header declares " + std::to_string(n) + " '" + name +
+                     "' elements; a mesh has one of each");
+    }
+  }
   const PlyElement* vertex = header.find("vertex");
   if (vertex == nullptr) fail(path, "the PLY header declares no 'vertex' element");
   for (const char* axis : {"x", "y", "z"}) {

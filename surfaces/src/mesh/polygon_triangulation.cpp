@@ -58,6 +58,14 @@ std::vector<Triangle> triangulate_polygon(std::span<const glm::dvec3> corners) {
     if (flip) p[i].y = -p[i].y;
   }
 
+  // Convex (every corner turns left): the fan from corner 0, which is what ear clipping
+  // below gives too, in linear rather than quadratic time (a 100 000-corner cap).
+  bool convex = true;
+  for (std::size_t i = 0; i < n && convex; ++i) {
+    convex = cross2(p[(i + n - 1) % n], p[i], p[(i + 1) % n]) > 0.0;
+  }
+  if (convex) return fan(n);
+
   std::vector<std::uint32_t> remaining(n);
   for (std::uint32_t i = 0; i < n; ++i) remaining[i] = i;
   std::vector<Triangle> out;

@@ -1,0 +1,54 @@
+# libFuzzer harnesses, one per reader of outside data (TEXGEN_FUZZ, the `fuzz` preset):
+# seed corpora in corpus/<harness>/, dictionaries in dict/, run by scripts/fuzz.sh.
+find_package(TinyGLTF REQUIRED CONFIG)  # imported in surfaces/ only
+add_custom_target(fuzzers)
+
+# The harnesses link the readers' rooms, not whole libraries, so the fuzz build compiles the
+# readers and what they call (not the renderer, the atlas, the solvers): a fraction of the
+# release build. texgen_fuzz_objects(NAME SOURCES... LIBS <libs>) is such a room set.
+function(texgen_fuzz_objects name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LIBS")
+  list(TRANSFORM arg_SOURCES PREPEND "${PROJECT_SOURCE_DIR}/")
+  file(GLOB sources CONFIGURE_DEPENDS ${arg_SOURCES})
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/surfaces/include
+    ${PROJECT_SOURCE_DIR}/synthesis/include PRIVATE ${PROJECT_SOURCE_DIR}/surfaces/src
+    ${PROJECT_SOURCE_DIR}/synthesis/src)
+  target_link_libraries(${name} PUBLIC ${arg_LIBS} PRIVATE texgen_compile_options)
+endfunction()
+
+texgen_fuzz_objects(fuzz_mesh_io SOURCES surfaces/src/io/*.cpp surfaces/src/mesh/*.cpp
+  LIBS texgen::core OpenMeshCore OpenMeshTools glm::glm TinyGLTF::TinyGLTF Eigen3::Eigen TBB::tbb)
+texgen_fuzz_objects(fuzz_lights SOURCES surfaces/src/preview/lights_json.cpp
+  surfaces/src/preview/studio_lights.cpp LIBS texgen::core glm::glm)
+texgen_fuzz_objects(fuzz_rd_system SOURCES surfaces/src/reaction_diffusion/system.cpp
+  surfaces/src/reaction_diffusion/stability.cpp LIBS texgen::procedural texgen::core Eigen3::Eigen)
+target_compile_definitions(fuzz_rd_system PRIVATE
+  TEXGEN_RD_PRESET_DIR="${PROJECT_SOURCE_DIR}/surfaces/presets/reaction-diffusion")
+texgen_fuzz_objects(fuzz_synthesis SOURCES synthesis/src/exemplar/*.cpp synthesis/src/plane/*.cpp
+  LIBS texgen::core TBB::tbb Eigen3::Eigen)
+
+# texgen_fuzzer(NAME SOURCE LIBS...): a harness executable, part of `fuzzers`.
+function(texgen_fuzzer name source)
+  add_executable(${name} ${source})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARGN} texgen_compile_options)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(fuzzers ${name})
+endfunction()
+
+foreach(format obj off ply stl gltf glb)
+  texgen_fuzzer(mesh_${format}_fuzz mesh_fuzz.cpp fuzz_mesh_io)
+  target_compile_definitions(mesh_${format}_fuzz PRIVATE TEXGEN_FUZZ_EXTENSION=".${format}")
+endforeach()
+texgen_fuzzer(light_fuzz light_fuzz.cpp fuzz_lights)
+texgen_fuzzer(preset_fuzz preset_fuzz.cpp fuzz_rd_system)
+texgen_fuzzer(set_fuzz set_fuzz.cpp fuzz_rd_system fuzz_synthesis)
+# The CLI's `--set` parser is the one piece of the tools it needs.
+target_sources(set_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli/parameter_overrides.cpp)
+target_include_directories(set_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
+texgen_fuzzer(manifest_fuzz manifest_fuzz.cpp texgen::core)
+foreach(format png exr)
+  texgen_fuzzer(image_${format}_fuzz image_fuzz.cpp fuzz_synthesis)
+  target_compile_definitions(image_${format}_fuzz PRIVATE TEXGEN_FUZZ_EXTENSION=".${format}")
+endforeach()

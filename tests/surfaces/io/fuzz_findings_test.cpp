@@ -1,0 +1,85 @@
+// Regression tests of the mesh readers' findings (tests/fuzz, docs/reliability.md): each
+// input that crashed a reader, tripped a sanitizer or made it slow, now read or refused.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <string>
+
+#include "io/import_error_of.hpp"
+#include "surfaces_test_support.hpp"
+#include "texgen/surfaces/io/import.hpp"
+#include "texgen/surfaces/mesh/info.hpp"
+
+namespace texgen::surfaces {
+namespace {
+
+using testing::import_error_of;
+using testing::ScratchDir;
+
+std::filesystem::path write(const ScratchDir& dir, const std::string& name,
+                            const std::string& bytes) {
+  const auto path = dir / name;
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path;
+}
+
+const std::string kPlyTriangleHeader =
+    "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+    "property float z\nelement face 1\nproperty list uchar int vertex_indices\n";
+
+// Review finding: an ASCII list length of 2^64 or more was cast to an integer (undefined).
+TEST(ReaderFindings, PlyListLengthPast64BitsIsNotACount) {
+  ScratchDir dir;
+  const auto path = write(dir, "long_list.ply",
+                          kPlyTriangleHeader + "end_header\n0 0 0\n1 0 0\n0 1 0\n1e30 0 1 2\n");
+  EXPECT_NE(import_error_of(path).find("is not a count"), std::string::npos)
+      << import_error_of(path);
+}
+
+// Review finding: a second 'vertex' element without x, y, z was read at property index -1.
+TEST(ReaderFindings, PlyWithTwoVertexElementsIsRefused) {
+  ScratchDir dir;
+  const auto path = write(dir, "two_vertex_elements.ply",
+                          kPlyTriangleHeader +
+                              "element vertex 1\nproperty float w\nend_header\n0 0 0\n1 0 0\n"
+                              "0 1 0\n3 0 1 2\n5\n");
+  EXPECT_NE(import_error_of(path).find("declares 2 'vertex' elements"), std::string::npos)
+      << import_error_of(path);
+}
+
+// Review finding: an element without properties was "read" once per declared instance, so
+// a 200-byte file declaring 2^63 of them kept the reader busy for centuries.
+TEST(ReaderFindings, PlyElementWithoutPropertiesIsSkippedWhateverItsCount) {
+  ScratchDir dir;
+  const auto path = write(dir, "empty_element.ply",
+                          kPlyTriangleHeader +
+                              "element nothing 9223372036854775807\nend_header\n0 0 0\n1 0 0\n"
+                              "0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(inspect(read_raw_mesh(path)).faces, 1u);
+}
+
+// Scaling finding: a convex polygon was ear-clipped in quadratic time (every ear tested
+// against every corner); it is the fan from corner 0, as before, now in linear time.
+TEST(ReaderFindings, LargeConvexPolygonIsTheFanFromCornerZero) {
+  ScratchDir dir;
+  constexpr int kCorners = 20000;
+  std::string obj;
+  for (int k = 0; k < kCorners; ++k) {
+    const double a = 2.0 * M_PI * k / kCorners;
+    obj += "v " + std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0\n";
+  }
+  obj += "f";
+  for (int k = 1; k <= kCorners; ++k) obj += " " + std::to_string(k);
+  const SurfaceMesh mesh = import_mesh(write(dir, "disc.obj", obj + "\n"));
+  EXPECT_EQ(mesh.mesh.n_faces(), static_cast<std::size_t>(kCorners - 2));
+  std::size_t at_corner_zero = 0;
+  for (const auto fh : mesh.mesh.faces()) {
+    for (const auto vh : mesh.mesh.fv_range(fh)) at_corner_zero += vh.idx() == 0 ? 1 : 0;
+  }
+  EXPECT_EQ(at_corner_zero, mesh.mesh.n_faces());
+}
+
+}  // namespace
+}  // namespace texgen::surfaces
