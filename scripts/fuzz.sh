@@ -6,12 +6,13 @@
 # build/fuzz/runs/artifacts/ and reproduces with `build/fuzz/tests/fuzz/<harness> <file>`.
 # Usage: scripts/fuzz.sh [SECONDS [HARNESS...]]; FUZZ_FLAGS adds libFuzzer flags (e.g.
 # FUZZ_FLAGS=-runs=1000000 scripts/fuzz.sh 3600 mesh_obj_fuzz). New inputs go to
-# build/fuzz/runs/corpus/<harness>/, never into the repository's seeds.
+# build/fuzz/runs/corpus/<harness>/, never into the repository's seeds. FUZZ_NO_BUILD=1 runs
+# the harnesses already built.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-5}"
 shift || true
-scripts/build.sh fuzz >/dev/null
+if [ -z "${FUZZ_NO_BUILD:-}" ]; then scripts/build.sh fuzz >/dev/null; fi
 
 bin=build/fuzz/tests/fuzz
 runs=build/fuzz/runs
@@ -38,9 +39,25 @@ dictionary() {
   echo "-dict=$out"
 }
 
+# Per-harness flags: OpenImageIO keeps process-wide caches (ustrings, image cache entries)
+# that LeakSanitizer reports as leaks, so the image harnesses run without leak detection.
+extra_flags() {
+  case "$1" in
+    image_*) echo "-detect_leaks=0" ;;
+  esac
+}
+
+# By default every harness but the image ones: libpng and OpenEXR (under OpenImageIO; not
+# ours, not instrumented) spend longer than -timeout on some tiny malformed headers within
+# seconds of fuzzing, so those run only when named (see docs/reliability.md).
 harnesses=("$@")
 if [ ${#harnesses[@]} -eq 0 ]; then
-  for exe in "$bin"/*_fuzz; do harnesses+=("$(basename "$exe")"); done
+  for exe in "$bin"/*_fuzz; do
+    case "$(basename "$exe")" in
+      image_*) ;;
+      *) harnesses+=("$(basename "$exe")") ;;
+    esac
+  done
 fi
 
 failed=()
@@ -54,7 +71,8 @@ for name in "${harnesses[@]}"; do
   # reading; -timeout 10 s per input; -rss_limit_mb also caps single allocations.
   "$bin/$name" "$runs/corpus/$name" "tests/fuzz/corpus/$name" ${dict:+"$dict"} \
     -max_total_time="$seconds" -max_len=1048576 -timeout=10 -rss_limit_mb=2048 \
-    -print_final_stats=1 -artifact_prefix="$runs/artifacts/$name-" ${FUZZ_FLAGS:-} \
+    -print_final_stats=1 -artifact_prefix="$runs/artifacts/$name-" $(extra_flags "$name") \
+    ${FUZZ_FLAGS:-} \
     >"$log" 2>&1 || status=$?
   execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)"
   last="$(grep -E '^#[0-9]+' "$log" | tail -1 || true)"

@@ -17,7 +17,11 @@ function(texgen_fuzz_objects name)
   target_link_libraries(${name} PUBLIC ${arg_LIBS} PRIVATE texgen_compile_options)
 endfunction()
 
-texgen_fuzz_objects(fuzz_mesh_io SOURCES surfaces/src/io/*.cpp surfaces/src/mesh/*.cpp
+texgen_fuzz_objects(fuzz_mesh_io SOURCES surfaces/src/io/import*.cpp surfaces/src/io/gltf_*.cpp
+  surfaces/src/io/openmesh_raw_importer.cpp surfaces/src/io/ply_header.cpp
+  surfaces/src/mesh/surface_mesh.cpp surfaces/src/mesh/raw_mesh.cpp surfaces/src/mesh/polygon_*.cpp
+  surfaces/src/mesh/face_geometry.cpp surfaces/src/mesh/library_messages.cpp
+  surfaces/src/mesh/vertex_weld.cpp surfaces/src/mesh/info.cpp
   LIBS texgen::core OpenMeshCore OpenMeshTools glm::glm TinyGLTF::TinyGLTF Eigen3::Eigen TBB::tbb)
 texgen_fuzz_objects(fuzz_lights SOURCES surfaces/src/preview/lights_json.cpp
   surfaces/src/preview/studio_lights.cpp LIBS texgen::core glm::glm)
@@ -25,16 +29,27 @@ texgen_fuzz_objects(fuzz_rd_system SOURCES surfaces/src/reaction_diffusion/syste
   surfaces/src/reaction_diffusion/stability.cpp LIBS texgen::procedural texgen::core Eigen3::Eigen)
 target_compile_definitions(fuzz_rd_system PRIVATE
   TEXGEN_RD_PRESET_DIR="${PROJECT_SOURCE_DIR}/surfaces/presets/reaction-diffusion")
-texgen_fuzz_objects(fuzz_synthesis SOURCES synthesis/src/exemplar/*.cpp synthesis/src/plane/*.cpp
+# Not the synthesis search itself (gcc-only target_clones + flatten; not a reader either).
+texgen_fuzz_objects(fuzz_synthesis SOURCES synthesis/src/exemplar/*.cpp
+  synthesis/src/plane/settings.cpp
   LIBS texgen::core TBB::tbb Eigen3::Eigen)
 
-# texgen_fuzzer(NAME SOURCE LIBS...): a harness executable, part of `fuzzers`.
+# The preset and --set harnesses need the whole of texgen::procedural and stay outside
+# `fuzzers` (and so outside scripts/fuzz.sh and CI) until they have been built and run once
+# (docs/reliability.md, "Not done"); build them by name.
+set(pending_fuzzers preset_fuzz set_fuzz)
+
+# texgen_fuzzer(NAME SOURCE LIBS...): a harness executable, part of `fuzzers` unless pending.
 function(texgen_fuzzer name source)
   add_executable(${name} ${source})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARGN} texgen_compile_options)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-  add_dependencies(fuzzers ${name})
+  if(name IN_LIST pending_fuzzers)
+    set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
+  else()
+    add_dependencies(fuzzers ${name})
+  endif()
 endfunction()
 
 foreach(format obj off ply stl gltf glb)

@@ -22,8 +22,8 @@ namespace texgen::fuzz {
 /// This process's scratch folder (created on first use, removed at exit).
 inline const std::filesystem::path& scratch_folder() {
   static const std::filesystem::path folder = [] {
-    std::filesystem::path path = std::filesystem::temp_directory_path() /
-                                 ("texgen-fuzz-" + std::to_string(::getpid()));
+    std::filesystem::path path =
+        std::filesystem::temp_directory_path() / ("texgen-fuzz-" + std::to_string(::getpid()));
     std::filesystem::create_directories(path);
     std::atexit([] {
       std::error_code ignored;

@@ -7,12 +7,18 @@
 #include <cstddef>
 #include <cstdint>
 
+#include <OpenImageIO/imagecache.h>
+
 #include "fuzz_support.hpp"
 #include "texgen/synthesis/exemplar/exemplar.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto path = texgen::fuzz::write_input(data, size, "exemplar" TEXGEN_FUZZ_EXTENSION);
-  texgen::fuzz::expect_success_or_error(
-      [&] { (void)texgen::synthesis::load_exemplar({path, path, {}}); });
+  texgen::fuzz::expect_success_or_error([&] {
+    (void)texgen::synthesis::load_exemplar({path, path, {}});
+  });
+  // ImageBuf(path) goes through OIIO's shared cache: forget this file, or the next input
+  // (same name, other bytes) would be served from it.
+  OIIO::ImageCache::create(true)->invalidate(OIIO::ustring(path.string()));
   return 0;
 }

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -17,8 +18,8 @@ namespace {
 
 void write_map(const std::string& name, int channels, OIIO::TypeDesc stored) {
   OIIO::ImageBuf image(OIIO::ImageSpec(4, 4, channels, OIIO::TypeDesc::FLOAT));
-  const float ramp[4] = {0.2f, 0.5f, 0.8f, 1.0f};
-  OIIO::ImageBufAlgo::fill(image, {ramp, static_cast<std::size_t>(channels)});
+  const std::vector<float> values{0.2f, 0.5f, 0.8f, 1.0f};
+  OIIO::ImageBufAlgo::fill(image, OIIO::cspan<float>(values.data(), channels));
   image.set_write_format(stored);
   if (!image.write((texgen::fuzz::scratch_folder() / name).string())) std::abort();
 }

@@ -14,6 +14,7 @@ import tempfile
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
+REPEATS = 1  # best of; raise on a quiet machine
 BIN = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else ROOT / "build" / "fuzz") / "tests" / "fuzz"
 
 
@@ -96,7 +97,7 @@ CASES = [
 
 def run(harness, path):
     best = float("inf")
-    for _ in range(3):
+    for _ in range(REPEATS):
         start = time.perf_counter()
         result = subprocess.run([str(BIN / harness), str(path)], capture_output=True)
         best = min(best, time.perf_counter() - start)
@@ -112,6 +113,9 @@ def main():
         empty.write_bytes(b"")
         print("%-16s %-18s %s" % ("harness", "input", "  ".join("%5d KiB" % (s >> 10) for s in sizes) + "  ratios"))
         for harness, label, make in CASES:
+            if not (BIN / harness).exists():
+                print("%-16s %-18s not built" % (harness, label))
+                continue
             base = run(harness, empty)
             times = []
             for size in sizes:

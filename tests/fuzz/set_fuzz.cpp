@@ -1,6 +1,6 @@
 // `--set key=value` values as the CLI reads them (cli::parse_assignments, apply_overrides,
 // parse_seed), then checked by what they configure. The input is lines: the first names the
-// generator (a solid pattern, a reaction-diffusion system, or anything else for synthesis
+// generator (a solid pattern, a reaction-diffusion system, or "synth..." for synthesis
 // settings), the second is the --seed text, every further line one --set assignment.
 
 #include <cstddef>
@@ -9,12 +9,9 @@
 #include <string_view>
 #include <vector>
 
-#include <OpenImageIO/imagebuf.h>
-
 #include "fuzz_support.hpp"
 #include "parameter_overrides.hpp"
 #include "parameters_support.hpp"
-#include "texgen/synthesis/exemplar/exemplar.hpp"
 #include "texgen/synthesis/plane/settings.hpp"
 
 namespace {
@@ -27,12 +24,6 @@ std::vector<std::string> split_lines(std::string_view text) {
     text = end == std::string_view::npos ? std::string_view{} : text.substr(end + 1);
   }
   return lines;
-}
-
-const texgen::synthesis::Exemplar& small_exemplar() {
-  static const texgen::synthesis::Exemplar exemplar = texgen::synthesis::make_exemplar(
-      OIIO::ImageBuf(OIIO::ImageSpec(32, 32, 3, OIIO::TypeDesc::FLOAT)), "fuzz");
-  return exemplar;
 }
 
 }  // namespace
@@ -49,10 +40,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::uint64_t seed = cli::parse_seed(seed_text, 1);
     const nlohmann::json values = cli::parse_assignments(assignments);
     if (name.starts_with("synth")) {
-      auto settings = texgen::synthesis::apply_settings({}, values);
-      settings.plane.seed = seed;
-      settings.plane.width = settings.plane.height = 64;
-      texgen::synthesis::check_plane_options(small_exemplar(), settings.plane);
+      (void)texgen::synthesis::apply_settings({}, values);
       return;
     }
     texgen::fuzz::build_generator(name, cli::apply_overrides(nlohmann::json::object(), values),
