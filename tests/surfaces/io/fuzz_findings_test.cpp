@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <string>
 
@@ -68,7 +69,9 @@ TEST(ReaderFindings, LargeConvexPolygonIsTheFanFromCornerZero) {
   std::string obj;
   for (int k = 0; k < kCorners; ++k) {
     const double a = 2.0 * M_PI * k / kCorners;
-    obj += "v " + std::to_string(std::cos(a)) + " " + std::to_string(std::sin(a)) + " 0\n";
+    char line[80];  // full precision: 6 decimals would make neighbouring corners collinear
+    std::snprintf(line, sizeof line, "v %.17g %.17g 0\n", std::cos(a), std::sin(a));
+    obj += line;
   }
   obj += "f";
   for (int k = 1; k <= kCorners; ++k) obj += " " + std::to_string(k);
