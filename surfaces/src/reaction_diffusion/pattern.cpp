@@ -30,17 +30,8 @@ std::vector<float> normalised(const std::vector<double>& values) {
 std::string corner_text(const System& system, const Reaction& r) {
   std::string text;
   for (const ParameterVariation& variation : system.variations) {
-    const std::string name = variation.parameter;
-    const double value = name == "beta"          ? r.beta
-                         : name == "beta_jitter" ? r.beta_jitter
-                         : name == "diffusion_a" ? r.diffusion_a
-                         : name == "diffusion_b" ? r.diffusion_b
-                         : name == "kappa"       ? r.kappa
-                         : name == "sigma"       ? r.sigma
-                         : name == "nu"          ? r.nu
-                         : name == "feed"        ? r.feed
-                         : name == "kill"        ? r.kill
-                                                 : r.rate;
+    const std::string& name = variation.parameter;
+    const double value = reaction_parameter(r, name);
     text += (text.empty() ? " (at " : ", ") + name + " = " + std::to_string(value);
   }
   return text.empty() ? text : text + ", an end of its varying range)";

@@ -137,6 +137,11 @@ bool may_vary(const std::string& name) {
   return name == "second_rate" || member(name) != nullptr;
 }
 
+double reaction_parameter(const Reaction& reaction, const std::string& name) {
+  double Reaction::*field = name == "second_rate" ? &Reaction::rate : member(name);
+  return field == nullptr ? 0.0 : reaction.*field;
+}
+
 bool parse_variation(const std::string& name, const nlohmann::json& value,
                      ParameterVariation& out) {
   out = ParameterVariation{};

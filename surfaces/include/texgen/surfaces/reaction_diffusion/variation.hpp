@@ -45,6 +45,10 @@ struct ParameterVariation {
 /// True when `name` is a reaction parameter that may vary.
 bool may_vary(const std::string& name);
 
+/// The value of reaction parameter `name` (one that may_vary()) in `reaction`; "second_rate"
+/// reads the rate (of a cascade's second stage).
+double reaction_parameter(const Reaction& reaction, const std::string& name);
+
 /// Reads a variation of parameter `name` from its JSON value (object or short string); returns
 /// false when `value` is a plain value (a number: not varying). Throws core::Error naming the
 /// parameter for a malformed variation, an unknown source or axis, or a missing map file.
