@@ -127,11 +127,15 @@ PlyHeader parse_ply_header(const std::filesystem::path& path, std::string_view b
     if (!keyword || *keyword == "comment" || *keyword == "obj_info") continue;
     if (*keyword == "end_header") {
       if (!has_format) fail(path, "the PLY header has no 'format' line");
+      // Nothing may follow on that line (a stray control byte such as \v is a token
+      // separator, so the body would otherwise start inside this "line").
+      if (tokens.next()) fail(path, where + "'end_header' must be alone on its line");
       header.body_offset = static_cast<std::size_t>(line->data() + line->size() - bytes.data());
       if (header.body_offset < bytes.size() && bytes[header.body_offset] == '\r') {
         ++header.body_offset;
       }
-      ++header.body_offset;  // the newline
+      // The newline (a file may end right after end_header, with no newline).
+      header.body_offset = std::min(header.body_offset + 1, bytes.size());
       check_surface(path, header, bytes.size());
       return header;
     }

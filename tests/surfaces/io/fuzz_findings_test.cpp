@@ -30,6 +30,27 @@ const std::string kPlyTriangleHeader =
     "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
     "property float z\nelement face 1\nproperty list uchar int vertex_indices\n";
 
+// Fuzzer finding (mesh_ply_fuzz, 2026-12-22, after 118,806 executions): "end_header" followed
+// by a vertical tab and more text on the same line, no newline after it: the body offset ran
+// past the end of the file and substr threw std::out_of_range (not a core::Error: a crash).
+TEST(ReaderFindings, PlyEndHeaderFollowedByTextOnItsLineIsRefused) {
+  ScratchDir dir;
+  const auto path = write(dir, "end_header_vt.ply",
+                          "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                          "property float y\nproperty float z\nelement face 1\n"
+                          "property list uchar int vertex_indices\nend_header\v0t v");
+  EXPECT_NE(import_error_of(path).find("alone on its line"), std::string::npos)
+      << import_error_of(path);
+}
+
+// The same header ending the file right after "end_header" (no newline, no body): refused as
+// a truncated body, not read past the end.
+TEST(ReaderFindings, PlyEndingRightAfterEndHeaderIsRefusedAsTruncated) {
+  ScratchDir dir;
+  const auto path = write(dir, "end_header_eof.ply", kPlyTriangleHeader + "end_header");
+  EXPECT_NE(import_error_of(path), "(no error)");
+}
+
 // Review finding: an ASCII list length of 2^64 or more was cast to an integer (undefined).
 TEST(ReaderFindings, PlyListLengthPast64BitsIsNotACount) {
   ScratchDir dir;
