@@ -85,18 +85,20 @@ class GreyMap {
     }
     width_ = spec.width;
     height_ = spec.height;
-    grey_.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_));
-    const int channels = std::min(spec.nchannels, 3);
-    std::vector<float> pixel(static_cast<std::size_t>(spec.nchannels));
-    for (int y = 0; y < height_; ++y) {
-      for (int x = 0; x < width_; ++x) {
-        image.getpixel(x, y, pixel.data(), spec.nchannels);
-        double sum = 0.0;
-        for (int c = 0; c < channels; ++c)
-          sum += static_cast<double>(pixel[static_cast<std::size_t>(c)]);
-        grey_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
-              static_cast<std::size_t>(x)] = std::clamp(sum / channels, 0.0, 1.0);
-      }
+    // One bulk copy instead of a getpixel() call per texel; grey = the mean of the colour
+    // channels (the first channel of a grey or grey + alpha image).
+    const auto texels = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+    const auto stride = static_cast<std::size_t>(spec.nchannels);
+    std::vector<float> pixels(texels * stride);
+    if (!image.get_pixels(image.roi(), OIIO::TypeDesc::FLOAT, pixels.data())) {
+      throw core::Error("rd map " + file, "cannot be decoded (" + image.geterror() + ")");
+    }
+    const std::size_t channels = stride >= 3 ? 3 : 1;
+    grey_.resize(texels);
+    for (std::size_t t = 0; t < texels; ++t) {
+      double sum = 0.0;
+      for (std::size_t c = 0; c < channels; ++c) sum += static_cast<double>(pixels[t * stride + c]);
+      grey_[t] = std::clamp(sum / static_cast<double>(channels), 0.0, 1.0);
     }
   }
   /// `wrap`: the image repeats (a tile); else texels beyond its edges are its edge texels.

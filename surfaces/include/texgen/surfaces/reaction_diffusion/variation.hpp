@@ -6,7 +6,8 @@
 /// - "height": the position along an object axis, 0 at the lowest cell, 1 at the highest;
 /// - "curvature": the mean curvature's magnitude (meshes only), 0 at the 5th percentile of
 ///   the cells, 1 at the 95th (clamped between);
-/// - "map": a greyscale image (luminance of its first three channels, 0..1), over the tile
+/// - "map": a greyscale image (the mean of its colour channels, or its only grey one, 0..1), over
+/// the tile
 ///   in 2D (the image's top row at the top of the texture, wrapping) or, on meshes, projected
 ///   along an object axis over the mesh's bounding box (default z: x right, y up).
 /// Given in a preset or `--set` as an object, e.g. {"from": "height", "axis": "y", "low": 12.05,
