@@ -8,7 +8,6 @@
 #include <filesystem>
 
 #include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 
 #include "texgen/core/error.hpp"
 #include "texgen/core/memory_budget.hpp"
