@@ -26,6 +26,7 @@ add_subdirectory(procedural)
 add_subdirectory(surfaces)
 add_subdirectory(synthesis)
 add_subdirectory(tools)
+include(cmake/Install.cmake)
 
 if(TEXGEN_BUILD_TESTS)
   enable_testing()

@@ -6,9 +6,6 @@ target_include_directories(texgen_procedural PUBLIC include PRIVATE src)
 target_link_libraries(texgen_procedural
   PUBLIC texgen::core glm::glm nlohmann_json::nlohmann_json
   PRIVATE hwy::hwy TBB::tbb texgen_compile_options)
-# Presets ship beside the sources; the CLI finds them by name.
-target_compile_definitions(texgen_procedural PRIVATE
-  TEXGEN_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/presets")
 # The gradient kernels at -O3 in optimised builds (same bits: no fast-math, no contraction):
 # +10% on `texgen bench noise` batch figures, measured against -O2 in the same session.
 set_source_files_properties(src/noise_kernels_gradient.cpp PROPERTIES

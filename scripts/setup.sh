@@ -8,6 +8,7 @@ packages=(
   libopenimageio-dev openimageio-tools libopenmesh-dev libglm-dev libembree-dev
   libtbb-dev libeigen3-dev libcli11-dev nlohmann-json3-dev libtinygltf-dev libhwy-dev
   libgtest-dev libgmock-dev libbenchmark-dev libnoise-dev
+  parallel  # tests/cli: the scale-out job files run by GNU parallel (docs/scale-out.md)
   clang-14 libclang-rt-14-dev  # the `fuzz` preset: clang 14 and its libFuzzer + sanitizer runtimes
 )
 

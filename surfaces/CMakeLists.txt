@@ -22,9 +22,6 @@ target_link_libraries(texgen_surfaces
   PUBLIC texgen::procedural texgen::core OpenMeshCore glm::glm TinyGLTF::TinyGLTF
   PUBLIC Eigen3::Eigen
   PRIVATE TBB::tbb embree OpenMeshTools hwy::hwy texgen_compile_options)
-# Shipped reaction-diffusion presets (found by name with `--preset NAME`).
-target_compile_definitions(texgen_surfaces PRIVATE
-  TEXGEN_RD_PRESET_DIR="${CMAKE_CURRENT_SOURCE_DIR}/presets/reaction-diffusion")
 
 file(GLOB preview_sources CONFIGURE_DEPENDS src/preview/*.cpp src/preview/projection/*.cpp)
 add_library(texgen_preview ${preview_sources})

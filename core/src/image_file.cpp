@@ -16,14 +16,7 @@ std::string or_unknown(std::string message) {
 
 }  // namespace
 
-void write_image_file(const OIIO::ImageBuf& image, const std::filesystem::path& path,
-                      const ImageFileFormat& format, const std::filesystem::path& reported_path) {
-  auto output = OIIO::ImageOutput::create(format.format_name);
-  if (!output) {
-    throw Error(reported_path.string(),
-                "OpenImageIO cannot write " + format.format_name + ": " + OIIO::geterror());
-  }
-  OIIO::ImageSpec spec = image.spec();
+void apply_file_attributes(OIIO::ImageSpec& spec, const ImageFileFormat& format) {
   spec.set_format(format.pixel_type);
   spec.attribute("oiio:ColorSpace", format.color_space);
   if (format.format_name == "png") {
@@ -35,6 +28,17 @@ void write_image_file(const OIIO::ImageBuf& image, const std::filesystem::path& 
     spec.attribute("compression", "zip");
     spec.attribute("DateTime", "");  // otherwise OIIO stamps the time: same input, same bytes
   }
+}
+
+void write_image_file(const OIIO::ImageBuf& image, const std::filesystem::path& path,
+                      const ImageFileFormat& format, const std::filesystem::path& reported_path) {
+  auto output = OIIO::ImageOutput::create(format.format_name);
+  if (!output) {
+    throw Error(reported_path.string(),
+                "OpenImageIO cannot write " + format.format_name + ": " + OIIO::geterror());
+  }
+  OIIO::ImageSpec spec = image.spec();
+  apply_file_attributes(spec, format);
   if (!output->open(path.string(), spec)) {
     throw Error(reported_path.string(), "cannot create: " + or_unknown(output->geterror()));
   }

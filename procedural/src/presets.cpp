@@ -5,6 +5,7 @@
 #include <fstream>
 #include <system_error>
 
+#include "texgen/core/data_directory.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/procedural/solid.hpp"
 
@@ -57,7 +58,7 @@ Preset parse_preset(const nlohmann::json& preset, const std::string& context) {
 }
 
 std::filesystem::path solid_preset_directory() {
-  return TEXGEN_PRESET_DIR;
+  return core::data_directory("presets/solid");
 }
 
 std::vector<std::string> preset_names(const std::filesystem::path& folder) {

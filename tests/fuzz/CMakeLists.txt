@@ -27,8 +27,6 @@ texgen_fuzz_objects(fuzz_lights SOURCES surfaces/src/preview/lights_json.cpp
   surfaces/src/preview/studio_lights.cpp LIBS texgen::core glm::glm)
 texgen_fuzz_objects(fuzz_rd_system SOURCES surfaces/src/reaction_diffusion/system.cpp
   surfaces/src/reaction_diffusion/stability.cpp LIBS texgen::procedural texgen::core Eigen3::Eigen)
-target_compile_definitions(fuzz_rd_system PRIVATE
-  TEXGEN_RD_PRESET_DIR="${PROJECT_SOURCE_DIR}/surfaces/presets/reaction-diffusion")
 # Not the synthesis search itself (gcc-only target_clones + flatten; not a reader either).
 texgen_fuzz_objects(fuzz_synthesis SOURCES synthesis/src/exemplar/*.cpp
   synthesis/src/plane/settings.cpp

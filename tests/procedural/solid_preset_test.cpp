@@ -42,7 +42,18 @@ TEST(SolidPresetTest, TheNamedPresetsShip) {
                            "cells-cobblestone", "clouds-sky"}) {
     EXPECT_TRUE(shipped.count(name)) << name;
   }
-  EXPECT_EQ(std::filesystem::weakly_canonical(solid_preset_directory()),
+}
+
+TEST(SolidPresetTest, TheDataFolderHoldsEverySourcePreset) {
+  // The build copies procedural/presets to <build>/share/texgen/presets/solid, where a
+  // build-tree or installed binary finds them (core::data_directory), not in the sources.
+  std::set<std::string> source;
+  for (const auto& entry : std::filesystem::directory_iterator(kPresetDir)) {
+    if (entry.path().extension() == ".json") source.insert(entry.path().stem().string());
+  }
+  const std::vector<std::string> names = solid_preset_names();
+  EXPECT_EQ(std::set<std::string>(names.begin(), names.end()), source);
+  EXPECT_NE(std::filesystem::weakly_canonical(solid_preset_directory()),
             std::filesystem::weakly_canonical(kPresetDir));
 }
 

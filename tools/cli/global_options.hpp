@@ -27,5 +27,7 @@ void register_mesh(CLI::App& app, const GlobalOptions& global);
 void register_preview(CLI::App& app, const GlobalOptions& global);
 void register_rd(CLI::App& app, const GlobalOptions& global);
 void register_synth(CLI::App& app, const GlobalOptions& global);
+void register_batch(CLI::App& app, const GlobalOptions& global);
+void register_stitch(CLI::App& app, const GlobalOptions& global);
 
 }  // namespace texgen::cli

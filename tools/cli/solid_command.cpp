@@ -29,6 +29,7 @@
 #include "texgen/core/texture_set.hpp"
 #include "texgen/core/tile_domain.hpp"
 #include "texgen/procedural/solid.hpp"
+#include "tile_jobs.hpp"
 
 namespace texgen::cli {
 
@@ -44,6 +45,8 @@ struct SolidRequest {
   double tile_period = 0.0;
   SolidFieldRequest field;  ///< pattern is taken from `pattern` above
   std::string region;
+  int tiles = 0;          ///< --tiles N: N x N region jobs (with --emit-jobs)
+  std::string emit_jobs;  ///< --emit-jobs F: write the tile jobs to F instead of rendering
   double extent = 1.0;
   std::string output;
   std::string name;
@@ -84,6 +87,28 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
+/// --tiles N --emit-jobs F: the job lines instead of the image.
+void emit_jobs(const SolidRequest& request, const GlobalOptions& global) {
+  if (request.tiles == 0 || request.emit_jobs.empty()) {
+    throw core::Error(request.tiles == 0 ? "--emit-jobs" : "--tiles",
+                      "go together: --tiles N --emit-jobs F writes one job per tile to F");
+  }
+  if (!request.region.empty()) {
+    throw core::Error("--tiles with --region",
+                      "--tiles splits the whole image into regions itself; drop --region");
+  }
+  const int jobs = emit_tile_jobs({global.command_line, "solid", request.size, request.tiles,
+                                   request.output, request.emit_jobs});
+  if (!global.quiet) {
+    std::cout << "wrote " << request.emit_jobs << " (" << jobs << " jobs, " << request.tiles << "x"
+              << request.tiles << " tiles of the " << request.size
+              << " px image); run them with `texgen batch " << request.emit_jobs
+              << "` (or GNU parallel, docs/scale-out.md), then `texgen stitch "
+              << (std::filesystem::path(request.output) / "tiles").string() << " -o "
+              << request.output << "`\n";
+  }
+}
+
 void run_solid(const SolidRequest& request, const GlobalOptions& global) {
   if (request.list) {
     if (request.pattern.empty()) {
@@ -105,6 +130,10 @@ void run_solid(const SolidRequest& request, const GlobalOptions& global) {
   if (!std::isfinite(request.extent) || request.extent <= 0.0) {
     throw core::Error("--extent " + number_text(request.extent),
                       "must be a finite tile edge > 0 in object units");
+  }
+  if (request.tiles > 0 || !request.emit_jobs.empty()) {
+    emit_jobs(request, global);
+    return;
   }
   core::TileDomain domain;
   domain.size = request.size;
@@ -196,6 +225,18 @@ void register_solid(CLI::App& app, const GlobalOptions& global) {
                    "Render only x,y,width,height (pixels, origin top-left) of the full image; "
                    "equals that crop of the full image bit for bit")
       ->type_name("X,Y,W,H");
+  solid
+      ->add_option("--tiles", request->tiles,
+                   "With --emit-jobs: split the image into N x N --region tiles, one job each "
+                   "(1..64 per side), to run with `texgen batch` or GNU parallel and assemble "
+                   "with `texgen stitch DIR/tiles -o DIR`")
+      ->type_name("N")
+      ->check(CLI::Range(1, 64));
+  solid
+      ->add_option("--emit-jobs", request->emit_jobs,
+                   "With --tiles: write the tile jobs (JSON lines, as `texgen batch` reads) to F "
+                   "and render nothing; each job writes its tile to DIR/tiles/tile_rR_cC")
+      ->type_name("F.jsonl");
   solid->add_flag("--list", request->list,
                   "Print every pattern's parameters (name, kind, range, unit, default) and the "
                   "shipped presets, or only those of the pattern given, and exit");

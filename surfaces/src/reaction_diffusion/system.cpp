@@ -2,6 +2,7 @@
 
 #include "texgen/surfaces/reaction_diffusion/system.hpp"
 
+#include "texgen/core/data_directory.hpp"
 #include "texgen/core/error.hpp"
 
 namespace texgen::surfaces::rd {
@@ -245,7 +246,7 @@ System make_system(const std::string& name, const nlohmann::json& parameters, st
 }
 
 std::filesystem::path preset_directory() {
-  return TEXGEN_RD_PRESET_DIR;
+  return core::data_directory("presets/reaction-diffusion");
 }
 
 procedural::Preset load_preset(const std::string& name_or_path) {

@@ -52,7 +52,8 @@ using SolidPreset = Preset;
 /// in errors. Throws core::Error.
 SolidPreset parse_solid_preset(const nlohmann::json& preset, const std::string& context);
 
-/// Folder of the presets shipped with texgen (procedural/presets in the source tree).
+/// Folder of the presets shipped with texgen: core::data_directory("presets/solid") (copied
+/// from procedural/presets by the build and by `cmake --install`).
 std::filesystem::path solid_preset_directory();
 
 /// Names of the shipped presets ("marble-white", ...), sorted; file stems in

@@ -120,7 +120,8 @@ const std::vector<procedural::PatternInfo>& systems();
 /// varying one are checked) or a malformed variation.
 System make_system(const std::string& name, const nlohmann::json& parameters, std::uint64_t seed);
 
-/// Folder of the shipped reaction-diffusion presets (surfaces/presets/reaction-diffusion).
+/// Folder of the shipped reaction-diffusion presets:
+/// core::data_directory("presets/reaction-diffusion") (from surfaces/presets/reaction-diffusion).
 std::filesystem::path preset_directory();
 
 /// Loads a preset by path or shipped name (see procedural::load_preset).
