@@ -31,6 +31,7 @@ dictionary() {
     preset_fuzz) parts=(json parameters) ;;
     set_fuzz) parts=(parameters) ;;
     manifest_fuzz) parts=(json manifest) ;;
+    batch_fuzz) parts=(json) ;;
     *) return 0 ;;
   esac
   local out="$runs/dict/$1.dict"

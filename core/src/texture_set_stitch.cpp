@@ -187,7 +187,9 @@ void check_coverage(const std::vector<Tile>& tiles, int size) {
     candidates.push_back({r.x + r.width, 0});
   }
   std::string where;
-  for (const auto& [x, y] : candidates) {
+  for (const std::pair<int, int>& candidate : candidates) {
+    const int x = candidate.first;
+    const int y = candidate.second;
     if (x >= size || y >= size) continue;
     if (std::none_of(tiles.begin(), tiles.end(),
                      [&](const Tile& t) { return covers(t.region, x, y); })) {

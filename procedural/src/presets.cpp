@@ -20,7 +20,7 @@ nlohmann::json read_json_file(const std::filesystem::path& path) {
   if (!in) throw core::Error("preset " + path.string(), "cannot open the file for reading");
   try {
     return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
     throw core::Error("preset " + path.string(), std::string("invalid JSON: ") + e.what());
   }
 }

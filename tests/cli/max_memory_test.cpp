@@ -24,6 +24,7 @@ using testing::Sandbox;
 TEST(CliMaxMemory, EachBigJobOverTheLimitIsRefusedInOneLineNamingTheFiguresAndASmallerSize) {
   Sandbox sandbox;
   ASSERT_EQ(sandbox.run("solid marble --size 64 -q -o set").exit_code, 0);
+  ASSERT_EQ(sandbox.run("mesh --size 64 -q -o mesh").exit_code, 0);  // the built-in torus
   struct Case {
     std::string arguments;
     std::string hint;
@@ -31,7 +32,13 @@ TEST(CliMaxMemory, EachBigJobOverTheLimitIsRefusedInOneLineNamingTheFiguresAndAS
   for (const Case& job :
        {Case{"--max-memory 2G solid marble --size 16384 -o out", "use --size "},
         Case{"mesh --displace --size 4096 --max-memory 1G -o out", "raise --max-memory"},
-        Case{"preview set --size 8192 --spp 16 --max-memory 512M -o out.png", "use --size "}}) {
+        Case{"preview set --size 8192 --spp 16 --max-memory 512M -o out.png", "use --size "},
+        Case{"--max-memory 1G rd spots --size 16384 -o out", "use --size "},
+        Case{"--max-memory 1G rd spots --mesh mesh/torus.obj --size 16384 -o out", "use --size "},
+        Case{"--max-memory 1G synth set/marble_basecolor.png --size 8192 -o out", "use --size "},
+        Case{"--max-memory 1G synth set/marble_basecolor.png --mesh mesh/torus.obj --size 16384 "
+             "-o out",
+             "use --size "}}) {
     const std::string line = expect_refused(sandbox, job.arguments);
     EXPECT_NE(line.find("would need about "), std::string::npos) << line;
     EXPECT_NE(line.find(", over --max-memory "), std::string::npos) << line;
@@ -98,7 +105,10 @@ TEST(CliMaxMemory, EstimatesAreAtLeastThePeaksOfRealMidSizeRuns) {
        {std::vector<std::string>{"solid", "marble", "--size", "1024", "-q", "-o", "solid"},
         std::vector<std::string>{"mesh", "--size", "512", "-q", "-o", "mesh"},
         std::vector<std::string>{"preview", "set", "--size", "1024", "--spp", "2", "-q", "-o",
-                                 "p.png"}}) {
+                                 "p.png"},
+        std::vector<std::string>{"rd", "spots", "--size", "512", "-q", "-o", "rd"},
+        std::vector<std::string>{"synth", "set/marble_basecolor.png", "--size", "256", "-q", "-o",
+                                 "synth"}}) {
     std::string arguments = "--max-memory 1M";
     for (const std::string& argument : job) arguments += " " + argument;
     const std::string refusal = expect_refused(sandbox, arguments);

@@ -85,6 +85,9 @@ TEST(CliBatch, BadJobLinesAreRefusedInOneLineEachAndNothingRunsUnderFailFast) {
   Sandbox sandbox;
   for (const auto& [line, expected] : std::vector<std::pair<std::string, std::string>>{
            {"{not json", "is not JSON"},
+           // fuzzer finding: a number too large for a double made nlohmann throw
+           // out_of_range, not parse_error, and the batch died with "terminate called"
+           {"-1e400", "is not JSON"},
            {"[\"bogus\", \"x\"]", "not a subcommand"},
            {"[\"batch\", \"more.jsonl\"]", "a job is one subcommand"},
            {"[1, 2]", "not a non-empty JSON array of strings"},

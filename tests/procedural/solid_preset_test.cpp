@@ -92,5 +92,15 @@ TEST(SolidPresetTest, InvalidJsonFileIsAnError) {
   std::filesystem::remove(path);
 }
 
+TEST(SolidPresetTest, ANumberBeyondADoubleIsAnErrorNotAnEscapingException) {
+  // nlohmann reports 1e400 as out_of_range, not parse_error (found by the batch fuzzer in the
+  // job-line reader, the same parse here).
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / "texgen_solid_preset_test_overflow.json";
+  std::ofstream(path) << "{\"pattern\": \"marble\", \"seed\": 1e400}";
+  EXPECT_THROW(load_solid_preset(path.string()), core::Error);
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace texgen::procedural

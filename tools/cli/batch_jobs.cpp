@@ -18,7 +18,7 @@ std::string joined(const std::vector<std::string>& names) {
   return text;
 }
 
-/// The value of -o/--output (also "-o=X", "--output=X"), the last one if given twice.
+/// The value of -o/--output (also "-o=X", "-oX", "--output=X"), the last one if given twice.
 std::optional<std::string> output_argument(const std::vector<std::string>& arguments) {
   std::optional<std::string> output;
   for (std::size_t i = 0; i < arguments.size(); ++i) {
@@ -29,6 +29,8 @@ std::optional<std::string> output_argument(const std::vector<std::string>& argum
       output = argument.substr(9);
     } else if (argument.rfind("-o=", 0) == 0) {
       output = argument.substr(3);
+    } else if (argument.size() > 2 && argument.rfind("-o", 0) == 0) {
+      output = argument.substr(2);  // "-oDIR", as CLI11 reads short options
     }
   }
   return output;
@@ -41,7 +43,7 @@ void parse_job_line(const std::string& text, const std::vector<std::string>& sub
   nlohmann::json line;
   try {
     line = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e400
     job.error = where + " is not JSON (" + std::string(e.what()) +
                 "); each line is a JSON array of one subcommand's arguments, e.g. "
                 "[\"solid\", \"granite\", \"-o\", \"out/granite\"]";

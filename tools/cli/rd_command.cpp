@@ -12,6 +12,7 @@
 #include <tbb/task_arena.h>
 
 #include "global_options.hpp"
+#include "memory_limit.hpp"
 #include "mtl_option.hpp"
 #include "output_folder.hpp"
 #include "parameter_overrides.hpp"
@@ -23,6 +24,7 @@
 #include "texgen/core/texture_set.hpp"
 #include "texgen/core/tile_domain.hpp"
 #include "texgen/surfaces/reaction_diffusion/grid.hpp"
+#include "texgen/surfaces/reaction_diffusion/memory.hpp"
 
 namespace texgen::cli {
 namespace {
@@ -84,6 +86,9 @@ void run_grid(const RdRequest& request, const surfaces::rd::System& system,
               const GlobalOptions& global) {
   const std::string name = request.name.empty() ? system.name : request.name;
   core::check_texture_set_name(name);
+  require_memory_limit(
+      global, "texgen rd " + system.name + " --size " + std::to_string(request.size), request.size,
+      "--size", [&](int size) { return surfaces::rd::grid_run_peak_bytes(system, size); });
   OutputFolder output(request.output);
   const auto start = std::chrono::steady_clock::now();
   surfaces::rd::GridPattern grid;

@@ -4,12 +4,14 @@
 #include <filesystem>
 #include <iostream>
 
+#include "memory_limit.hpp"
 #include "output_folder.hpp"
 #include "run_manifest.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/core/progress.hpp"
 #include "texgen/core/staged_files.hpp"
 #include "texgen/surfaces/io/import.hpp"
+#include "texgen/surfaces/reaction_diffusion/memory.hpp"
 #include "texgen/surfaces/reaction_diffusion/mesh.hpp"
 #include "texgen/surfaces/texturing/textured_mesh.hpp"
 
@@ -23,6 +25,12 @@ void run_rd_on_mesh(const RdMeshRequest& request, const surfaces::rd::System& sy
   const std::string stem =
       !request.name.empty() ? request.name : std::filesystem::path(request.mesh).stem().string();
   core::check_texture_set_name(stem);
+  require_memory_limit(global,
+                       "texgen rd " + system.name + " --mesh " + request.mesh + " --size " +
+                           std::to_string(request.size),
+                       request.size, "--size", [&](int size) {
+                         return surfaces::rd::mesh_run_peak_bytes(mesh, system, size);
+                       });
   OutputFolder output(request.output);
   const auto start = std::chrono::steady_clock::now();
   surfaces::TexturedMeshOptions options;

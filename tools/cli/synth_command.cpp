@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include "global_options.hpp"
+#include "memory_limit.hpp"
 #include "mtl_option.hpp"
 #include "output_folder.hpp"
 #include "parameter_overrides.hpp"
@@ -26,6 +27,7 @@
 #include "texgen/core/texture_set.hpp"
 #include "texgen/core/tile_domain.hpp"
 #include "texgen/synthesis/exemplar/exemplar.hpp"
+#include "texgen/synthesis/plane/memory.hpp"
 #include "texgen/synthesis/plane/settings.hpp"
 #include "texgen/synthesis/plane/synthesize.hpp"
 #include "texgen/synthesis/quality/output_quality.hpp"
@@ -106,6 +108,11 @@ void run_synth(const SynthRequest& request, const GlobalOptions& global) {
   synthesis::check_plane_options(exemplar, settings.plane);
   const std::string name = request.name.empty() ? exemplar.name : request.name;
   core::check_texture_set_name(name);
+  const long double exemplar_texels =
+      static_cast<long double>(exemplar.width()) * exemplar.height_px();
+  require_memory_limit(
+      global, "texgen synth --size " + std::to_string(request.size), request.size, "--size",
+      [&](int size) { return synthesis::plane_run_peak_bytes(size, exemplar_texels); });
   OutputFolder output(request.output);
 
   tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);

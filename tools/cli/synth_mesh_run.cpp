@@ -6,6 +6,7 @@
 
 #include <tbb/task_arena.h>
 
+#include "memory_limit.hpp"
 #include "output_folder.hpp"
 #include "run_manifest.hpp"
 #include "texgen/core/error.hpp"
@@ -14,6 +15,7 @@
 #include "texgen/core/text_file.hpp"
 #include "texgen/surfaces/io/import.hpp"
 #include "texgen/surfaces/texturing/textured_mesh.hpp"
+#include "texgen/synthesis/surface/memory.hpp"
 #include "texgen/synthesis/transfer/surface_field.hpp"
 
 namespace texgen::cli {
@@ -33,6 +35,10 @@ void run_synth_on_mesh(const SynthMeshRequest& request, const synthesis::Exempla
   const std::string stem =
       !request.name.empty() ? request.name : std::filesystem::path(request.mesh).stem().string();
   core::check_texture_set_name(stem);
+  require_memory_limit(
+      global, "texgen synth --mesh " + request.mesh + " --size " + std::to_string(request.size),
+      request.size, "--size",
+      [&](int size) { return synthesis::surface_run_peak_bytes(exemplar, mesh, options, size); });
   OutputFolder output(request.output);
   surfaces::TexturedMeshOptions bake_options;
   // Repair first, so the texture grows on the surface that is baked.

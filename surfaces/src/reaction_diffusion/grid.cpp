@@ -182,20 +182,22 @@ DiffusionOperator periodic_anisotropic_grid_operator(int n, double h, double ani
   return op;
 }
 
-GridPattern grow_on_grid(const System& system, int threads, core::Progress& progress, int cells) {
+int planned_grid_cells(const System& system) {
   const double wavelength = resolution_wavelength(system);
-  if (cells <= 0) {
-    const double wanted = std::ceil(system.domain * system.edges_per_wavelength / wavelength);
-    if (!(wanted <= kMaxCells)) {
-      throw core::Error("rd:" + system.name + " grid",
-                        "the domain of " + std::to_string(system.domain) + " pattern units holds " +
-                            std::to_string(system.domain / wavelength) +
-                            " wavelengths and would need " + std::to_string(wanted) +
-                            " cells per side (at most " + std::to_string(kMaxCells) +
-                            "); lower domain or edges_per_wavelength");
-    }
-    cells = std::max(8, static_cast<int>(wanted));
+  const double wanted = std::ceil(system.domain * system.edges_per_wavelength / wavelength);
+  if (!(wanted <= kMaxCells)) {
+    throw core::Error("rd:" + system.name + " grid",
+                      "the domain of " + std::to_string(system.domain) + " pattern units holds " +
+                          std::to_string(system.domain / wavelength) +
+                          " wavelengths and would need " + std::to_string(wanted) +
+                          " cells per side (at most " + std::to_string(kMaxCells) +
+                          "); lower domain or edges_per_wavelength");
   }
+  return std::max(8, static_cast<int>(wanted));
+}
+
+GridPattern grow_on_grid(const System& system, int threads, core::Progress& progress, int cells) {
+  if (cells <= 0) cells = planned_grid_cells(system);
   GridPattern grid;
   grid.cells = cells;
   grid.spacing = system.domain / cells;

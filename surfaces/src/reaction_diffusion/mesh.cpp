@@ -197,6 +197,13 @@ std::vector<Eigen::Vector3d> pattern_positions(const TriMesh& simulation,
   return positions;
 }
 
+double planned_simulation_vertices(const SurfaceMesh& mesh, const System& system) {
+  const double pattern_per_object = system.domain * unit_object_frame(mesh).scale;
+  const double target_edge =
+      resolution_wavelength(system) / system.edges_per_wavelength / pattern_per_object;
+  return estimated_remesh_vertices(mesh.mesh, target_edge);
+}
+
 MeshPattern grow_on_mesh(const SurfaceMesh& mesh, const System& system, int threads,
                          core::Progress& progress) {
   if (mesh.mesh.n_faces() == 0) {

@@ -118,6 +118,12 @@ double default_texel_size(const Exemplar& exemplar, const surfaces::TriMesh& mes
   return largest_extent(mesh) / (3.0 * exemplar.width());
 }
 
+double finest_surface_vertices(const Exemplar& exemplar, const surfaces::TriMesh& mesh,
+                               const SurfaceOptions& options) {
+  return surfaces::estimated_remesh_vertices(
+      mesh, level_edge(options, texel_size_of(exemplar, mesh, options), 0));
+}
+
 int surface_passes(const Exemplar& exemplar, const surfaces::TriMesh& mesh,
                    const SurfaceOptions& options) {
   const int levels = level_count(exemplar, mesh, options, texel_size_of(exemplar, mesh, options));

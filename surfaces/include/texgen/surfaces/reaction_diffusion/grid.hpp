@@ -34,6 +34,10 @@ struct GridPattern {
   GrownPattern pattern;
 };
 
+/// Cells per side grow_on_grid() gives `system`: ceil(domain · edges_per_wavelength / λ),
+/// at least 8. Throws core::Error when that exceeds 4096.
+int planned_grid_cells(const System& system);
+
 /// Grows `system` on a periodic square of `system.domain` pattern units with
 /// ceil(domain · edges_per_wavelength / λ) cells per side (at least 8; `cells` > 0
 /// overrides); with system.anisotropy > 1 the diffusion follows system.angle

@@ -58,6 +58,10 @@ std::vector<double> mean_curvature_magnitude(const TriMesh& mesh);
 std::vector<Eigen::Vector3d> pattern_positions(const TriMesh& simulation,
                                                double pattern_per_object);
 
+/// Vertices of the simulation mesh grow_on_mesh() would build for `system` on `mesh`
+/// (estimated_remesh_vertices() at the target edge λ / edges_per_wavelength).
+double planned_simulation_vertices(const SurfaceMesh& mesh, const System& system);
+
 /// Grows `system` on `mesh`, whose largest bounding-box extent spans `system.domain` pattern
 /// units. Throws core::Error when the mesh is too small to hold one wavelength (its area is
 /// below one spot's, 1.155·λ²), when the simulation mesh would need too many vertices, or

@@ -104,6 +104,11 @@ double default_texel_size(const Exemplar& exemplar, const surfaces::TriMesh& mes
 SurfaceSynthesis synthesize_surface(const Exemplar& exemplar, const surfaces::TriMesh& mesh,
                                     const SurfaceOptions& options, core::Progress& progress);
 
+/// Vertices of the finest synthesis mesh synthesize_surface() would build (the estimate it
+/// checks against options.max_vertices); the coarser levels add about a third more.
+double finest_surface_vertices(const Exemplar& exemplar, const surfaces::TriMesh& mesh,
+                               const SurfaceOptions& options);
+
 /// Progress units synthesize_surface() reports for this mesh and these options.
 int surface_passes(const Exemplar& exemplar, const surfaces::TriMesh& mesh,
                    const SurfaceOptions& options);
