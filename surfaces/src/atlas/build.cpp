@@ -1,5 +1,6 @@
 // build_atlas(): charts grown, their boundaries straightened, flattened (split and redone
-// until valid), merged while the merged charts stay valid, packed, written.
+// until valid), merged while the merged charts stay valid, sprawling ones split again, packed,
+// written.
 
 #include <algorithm>
 #include <chrono>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "atlas/charts.hpp"
+#include "atlas/compact.hpp"
 #include "atlas/faces.hpp"
 #include "atlas/flatten.hpp"
 #include "atlas/layout.hpp"
@@ -66,6 +68,7 @@ AtlasReport build_atlas(SurfaceMesh& surface, const AtlasOptions& options,
       detail::flatten_all(table, std::move(charts), options.max_stretch, splits, progress);
   std::size_t merges = 0;
   layouts = detail::merge_charts(table, std::move(layouts), options.max_stretch, merges);
+  layouts = detail::split_sprawling_charts(table, std::move(layouts), options.max_stretch, splits);
 
   const detail::PackResult packed = detail::pack_charts(
       layouts, {options.map_size, options.padding_texels, options.texels_per_unit});

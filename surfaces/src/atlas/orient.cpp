@@ -37,12 +37,16 @@ std::vector<glm::dvec2> convex_hull(std::vector<glm::dvec2> points) {
   return hull;
 }
 
-}  // namespace
+struct MinimalBox {
+  double area = 0.0;
+  glm::dvec2 axis{1.0, 0.0};  ///< direction of the box's first side
+};
 
-void orient_to_minimal_box(ChartLayout& layout) {
-  const std::vector<glm::dvec2> hull = convex_hull(layout.uv);
-  double best_area = std::numeric_limits<double>::infinity();
-  glm::dvec2 best_axis(1.0, 0.0);
+// The least-area bounding box over the convex hull's edge directions (axis (1, 0) and the
+// axis-aligned box when the hull has no area).
+MinimalBox minimal_box(const std::vector<glm::dvec2>& uv) {
+  const std::vector<glm::dvec2> hull = convex_hull(uv);
+  MinimalBox best{std::numeric_limits<double>::infinity(), glm::dvec2(1.0, 0.0)};
   for (std::size_t i = 0; i < hull.size() && hull.size() >= 3; ++i) {
     const glm::dvec2 edge = hull[(i + 1) % hull.size()] - hull[i];
     const double length = std::sqrt(edge.x * edge.x + edge.y * edge.y);
@@ -59,11 +63,20 @@ void orient_to_minimal_box(ChartLayout& layout) {
       max_b = std::max(max_b, b);
     }
     const double area = (max_a - min_a) * (max_b - min_b);
-    if (area < best_area) {
-      best_area = area;
-      best_axis = axis;
-    }
+    if (area < best.area) best = {area, axis};
   }
+  if (!std::isfinite(best.area)) best.area = 0.0;
+  return best;
+}
+
+}  // namespace
+
+double minimal_box_area(const std::vector<glm::dvec2>& uv) {
+  return minimal_box(uv).area;
+}
+
+void orient_to_minimal_box(ChartLayout& layout) {
+  const glm::dvec2 best_axis = minimal_box(layout.uv).axis;
   // Rotate so that best_axis becomes +u (a rotation: determinant +1).
   glm::dvec2 low(std::numeric_limits<double>::infinity());
   for (glm::dvec2& t : layout.uv) {
@@ -71,6 +84,20 @@ void orient_to_minimal_box(ChartLayout& layout) {
     low = glm::min(low, t);
   }
   for (glm::dvec2& t : layout.uv) t -= low;
+}
+
+std::vector<glm::dvec2> rotated_to_origin(const std::vector<glm::dvec2>& uv, double angle) {
+  const double c = std::cos(angle);
+  const double s = std::sin(angle);
+  std::vector<glm::dvec2> out;
+  out.reserve(uv.size());
+  glm::dvec2 low(std::numeric_limits<double>::infinity());
+  for (const glm::dvec2& t : uv) {
+    out.emplace_back(c * t.x - s * t.y, s * t.x + c * t.y);
+    low = glm::min(low, out.back());
+  }
+  for (glm::dvec2& t : out) t -= low;
+  return out;
 }
 
 }  // namespace texgen::surfaces::detail

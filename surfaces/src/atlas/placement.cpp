@@ -124,20 +124,21 @@ int collision_skip(const BitMask& map, const TurnedFootprint& t, int x, int y) {
   return 0;
 }
 
-// Which turn wins: the one placed lowest, its height counting a quarter as much (lowest top
-// alone, 4 y + h measured on the shared meshes at 1024^2: median packing 0.656 -> 0.671).
+// Which orientation wins: the one placed lowest, its height breaking near ties. Measured on
+// the shared meshes at 1024^2 against the lowest top alone: median packing 0.656 -> 0.671 with
+// 4 y + h; with two rotation angles and the sprawling charts split, 16 y + h: 0.727 -> 0.736.
 int placement_cost(int y, int height) {
-  return 4 * y + height;
+  return 16 * y + height;
 }
 
 }  // namespace
 
-ChartTurns make_chart_turns(const Footprint& footprint, int padding) {
+void add_chart_turns(const Footprint& footprint, int padding, ChartTurns& turns) {
   // The quarter turns of BitMask::turned(), from the mask and its transpose.
-  return {make_turn(footprint.mask, padding),
-          make_turn(footprint.columns.mirrored_columns(), padding),
-          make_turn(footprint.mask.mirrored_columns().mirrored_rows(), padding),
-          make_turn(footprint.columns.mirrored_rows(), padding)};
+  turns.push_back(make_turn(footprint.mask, padding));
+  turns.push_back(make_turn(footprint.columns.mirrored_columns(), padding));
+  turns.push_back(make_turn(footprint.mask.mirrored_columns().mirrored_rows(), padding));
+  turns.push_back(make_turn(footprint.columns.mirrored_rows(), padding));
 }
 
 TexelPoint turn_texel(double x, double y, int turn, int width, int height) {
@@ -176,7 +177,7 @@ bool place_charts(const ChartTurnsOfRank& turns_of, const std::vector<std::size_
     bool found = false;
     Placement best;
     int best_cost = std::numeric_limits<int>::max();
-    for (int turn = 0; turn < 4; ++turn) {
+    for (int turn = 0; turn < static_cast<int>(turns.size()); ++turn) {
       const TurnedFootprint& t = turns[static_cast<std::size_t>(turn)];
       const int w = t.mask.width();
       const int h = t.mask.height();

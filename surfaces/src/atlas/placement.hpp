@@ -2,9 +2,8 @@
 // Placing chart footprints into the map: a bottom-left bit-mask packer. The map keeps the
 // footprints of placed charts grown by the padding; each new chart goes to the lowest then
 // leftmost position where its own footprint touches none of them, holes between earlier
-// charts included, in the quarter turn whose position has the least 4 * bottom + height.
+// charts included, in the orientation whose position has the least 16 * bottom + height.
 
-#include <array>
 #include <cstddef>
 #include <functional>
 #include <vector>
@@ -14,7 +13,7 @@
 
 namespace texgen::surfaces::detail {
 
-/// A footprint in its four quarter turns, as the placement uses it.
+/// A footprint in one orientation, as the placement uses it.
 struct TurnedFootprint {
   BitMask mask;                 ///< touched texels
   BitMask grown;                ///< mask dilated by the padding, origin at (-padding, -padding)
@@ -28,9 +27,12 @@ struct TurnedFootprint {
   int key_begin = 0;            ///< that run: columns [key_begin, key_end)
   int key_end = 0;
 };
-using ChartTurns = std::array<TurnedFootprint, 4>;
+/// A chart's footprints in every orientation tried: 4 quarter turns per rotation angle,
+/// orientation o = 4 * angle + turn.
+using ChartTurns = std::vector<TurnedFootprint>;
 
-ChartTurns make_chart_turns(const Footprint& footprint, int padding);
+/// Appends the four quarter turns (as BitMask::turned()) of `footprint` to `turns`.
+void add_chart_turns(const Footprint& footprint, int padding, ChartTurns& turns);
 
 /// Where the footprint's point (x, y) (continuous texel coordinates) lands after `turn`
 /// quarter turns of a width x height footprint (as BitMask::turned()), before the offset.
@@ -40,7 +42,7 @@ struct TexelPoint {
 TexelPoint turn_texel(double x, double y, int turn, int width, int height);
 
 struct Placement {
-  int turn = 0;  ///< quarter turns counter-clockwise
+  int turn = 0;  ///< orientation: 4 * rotation angle index + quarter turns counter-clockwise
   int x = 0;     ///< offset of the turned footprint's column 0, texels
   int y = 0;     ///< offset of the turned footprint's row 0, texels
 };

@@ -4,8 +4,12 @@
 /// faces (their boundaries then straightened), flattened one by one with least-squares
 /// conformal maps (LSCM), split and redone when they come out flipped or over-stretched,
 /// merged with their neighbours while the merged chart still flattens within the limits
-/// (fewer, larger charts: shorter seams), then packed into a square map at one common texel
-/// density. Also measures an existing uv layout with the same figures.
+/// (fewer, larger charts: shorter seams), split again where a chart sprawls (fills little of
+/// its bounding box, or holds a big share of the mesh: such charts leave gaps in the map),
+/// then packed into a square map at one common texel density, each chart turned to the best
+/// of 8 orientations (its minimal bounding box and 45 degrees from it, each in 4 quarter
+/// turns) and placed on a bit map of the texels the charts touch, so that charts nest into
+/// each other's gaps. Also measures an existing uv layout with the same figures.
 ///
 /// Figures (the same for build_atlas() and measure_atlas()):
 /// - L2 stretch (Sander et al. 2001): per triangle sqrt((G^2 + g^2) / 2), G and g the singular
