@@ -15,10 +15,10 @@ namespace {
 // Measured on the shared meshes (1024^2, 2 texels of padding): splitting the charts that fill
 // less than 80 % of their least box whenever the parts' boxes are at most 5 % larger in all,
 // and the charts holding more than 3 % of the mesh (few big charts leave gaps no later chart
-// fills) whenever the parts' boxes are no larger, takes the median packing from 0.671 to 0.74
-// and the median seam length from 10.2 to 13.4 (the knot: 22 -> 127 charts, its arcs cut into
-// straighter pieces). Splitting big charts with 5 % growth too: more seams (median 15.3), no
-// better packing.
+// fills) whenever the parts' boxes are no larger, takes (with the packer's 8 orientations)
+// the median packing from 0.671 to 0.736 and the median seam length from 10.2 to 13.4 (the
+// knot: 22 -> 127 charts, its arcs cut into straighter pieces). Splitting big charts with 5 %
+// growth too: more seams (median 15.3), no better packing.
 constexpr double kMaxFill = 0.8;          // charts filling more of their least box are kept
 constexpr double kMaxBoxGrowth = 1.05;    // their parts' boxes may be this much larger in all
 constexpr double kBigShare = 0.03;        // charts holding more of the mesh's area are split

@@ -64,7 +64,7 @@ struct AtlasReport {
   /// the area-weighted mean map_size * sqrt(uv area / 3D area) for measure_atlas().
   double texels_per_unit = 0.0;
   int map_size = 0;        ///< map size the figures refer to, texels per side
-  std::size_t splits = 0;  ///< build_atlas(): charts split because flipped or stretched
+  std::size_t splits = 0;  ///< build_atlas(): charts split (flipped, stretched or sprawling)
   std::size_t merges = 0;  ///< build_atlas(): pairs of charts merged after flattening
   double seconds = 0.0;    ///< build_atlas(): wall time; measure_atlas(): 0
 };
