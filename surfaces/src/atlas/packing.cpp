@@ -22,9 +22,12 @@ namespace {
 // Relative precision of the density search (bisection stops when hi / lo is below).
 constexpr double kDensityPrecision = 1.01;
 constexpr int kMaxAttempts = 64;
-// The real map is tried from kProbesAbove steps of kProbeStep above the estimate down.
-constexpr int kProbesAbove = 4;
+// The real map is tried from kProbesAbove steps of kProbeStep above the estimate down, in
+// kFineSteps such steps at most, then faster. On the shared meshes and the bunny bench the
+// first fit came at 0.987-1.011 times the estimate (4 steps above: the first two never fit).
+constexpr int kProbesAbove = 2;
 constexpr double kProbeStep = 0.012;
+constexpr int kFineSteps = 8;
 // Maps at least this big are searched on a map of half the size first.
 constexpr int kMinCoarseMap = 256;
 
@@ -246,7 +249,7 @@ PackResult pack_charts(std::vector<ChartLayout>& charts, const PackOptions& opti
       break;
     }
     // Fine steps around the estimate, then faster: the search always ends with a fit.
-    probe /= step < 2 * kProbesAbove ? 1.0 + kProbeStep : 1.1;
+    probe /= step < kFineSteps ? 1.0 + kProbeStep : 1.1;
   }
   if (!best.fits) throw too_many_charts(charts.size(), options);
   apply(charts, shapes, best, low, options.map_size);
