@@ -4,8 +4,12 @@
 /// faces (their boundaries then straightened), flattened one by one with least-squares
 /// conformal maps (LSCM), split and redone when they come out flipped or over-stretched,
 /// merged with their neighbours while the merged chart still flattens within the limits
-/// (fewer, larger charts: shorter seams), then packed into a square map at one common texel
-/// density. Also measures an existing uv layout with the same figures.
+/// (fewer, larger charts: shorter seams), split again where a chart sprawls (fills little of
+/// its bounding box, or holds a big share of the mesh: such charts leave gaps in the map),
+/// then packed into a square map at one common texel density, each chart turned to the best
+/// of 8 orientations (its minimal bounding box and 45 degrees from it, each in 4 quarter
+/// turns) and placed on a bit map of the texels the charts touch, so that charts nest into
+/// each other's gaps. Also measures an existing uv layout with the same figures.
 ///
 /// Figures (the same for build_atlas() and measure_atlas()):
 /// - L2 stretch (Sander et al. 2001): per triangle sqrt((G^2 + g^2) / 2), G and g the singular
@@ -60,7 +64,7 @@ struct AtlasReport {
   /// the area-weighted mean map_size * sqrt(uv area / 3D area) for measure_atlas().
   double texels_per_unit = 0.0;
   int map_size = 0;        ///< map size the figures refer to, texels per side
-  std::size_t splits = 0;  ///< build_atlas(): charts split because flipped or stretched
+  std::size_t splits = 0;  ///< build_atlas(): charts split (flipped, stretched or sprawling)
   std::size_t merges = 0;  ///< build_atlas(): pairs of charts merged after flattening
   double seconds = 0.0;    ///< build_atlas(): wall time; measure_atlas(): 0
 };
