@@ -24,3 +24,12 @@ find_package(Threads REQUIRED)
 # libnoise is only a benchmark peer; Debian ships neither a CMake config nor a .pc file.
 find_library(LIBNOISE_LIBRARY NAMES noise)
 find_path(LIBNOISE_INCLUDE_DIR NAMES libnoise/noise.h)
+
+# Texture set files: zlib (CRC-32, Adler-32, the slow deflate levels) and ISA-L's igzip
+# (Debian libisal-dev; the fast deflate levels). ISA-L ships no CMake config.
+find_package(ZLIB REQUIRED)
+find_library(ISAL_LIBRARY NAMES isal REQUIRED)
+find_path(ISAL_INCLUDE_DIR NAMES isa-l/igzip_lib.h REQUIRED)
+add_library(texgen_isal INTERFACE)
+target_include_directories(texgen_isal SYSTEM INTERFACE ${ISAL_INCLUDE_DIR})
+target_link_libraries(texgen_isal INTERFACE ${ISAL_LIBRARY})

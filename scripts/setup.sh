@@ -8,6 +8,8 @@ packages=(
   libopenimageio-dev openimageio-tools libopenmesh-dev libglm-dev libembree-dev
   libtbb-dev libeigen3-dev libcli11-dev nlohmann-json3-dev libtinygltf-dev libhwy-dev
   libgtest-dev libgmock-dev libbenchmark-dev libnoise-dev
+  zlib1g-dev libisal-dev  # texture set files: CRC/Adler and slow deflate levels; fast levels
+  povray  # `bench render` and `bench set` time it as a peer
   clang-14 libclang-rt-14-dev  # the `fuzz` preset: clang 14 and its libFuzzer + sanitizer runtimes
 )
 

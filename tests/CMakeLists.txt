@@ -43,3 +43,9 @@ texgen_test_suite(cli_tests cli texgen::core)
 if(TARGET cli_tests)
   add_dependencies(cli_tests texgen)
 endif()
+
+# The core tests also check core's internal encoders (core/src/*.hpp).
+if(TARGET core_tests)
+  target_include_directories(core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
+  target_link_libraries(core_tests PRIVATE ZLIB::ZLIB)
+endif()

@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -103,6 +104,19 @@ long double texture_set_peak_bytes(long double width, long double height) {
   // and normal, 16-bit height; 2 bytes a pixel for the encoders' and zlib's buffers.
   constexpr long double kBytesPerPixel = (3 + 1 + 3) * 4 + 3 + 2 + 3 + 2;
   return kProgramBaseBytes + kBytesPerPixel * width * height;
+}
+
+}  // namespace texgen::core
+
+namespace texgen::core {
+
+long double streamed_texture_set_peak_bytes(long double width, long double height, int threads) {
+  // Float maps 28 bytes a texel; encoded rows 3; per PNG map its filtered rows, deflated
+  // bytes and chunk (3 + 2 + 3 bytes a texel, three times over): 55, rounded up to 56.
+  constexpr long double kBandBytesPerTexel = 56.0L;
+  const long double rows = std::min(height, std::max(8.0L, std::floor(65536.0L / width)));
+  const long double bands_in_flight = 2.0L * static_cast<long double>(std::max(threads, 1)) + 2.0L;
+  return kProgramBaseBytes + bands_in_flight * rows * width * kBandBytesPerTexel;
 }
 
 }  // namespace texgen::core

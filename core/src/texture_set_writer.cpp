@@ -1,26 +1,17 @@
-// write_texture_set: validates a texture set, encodes each map, writes every file under a
-// temporary name and renames them all into place.
+// write_texture_set: validates an in-memory texture set and writes it through a
+// TextureSetStream, its bands pointing straight into the maps (no copies).
 
 #include <unistd.h>
 
-#include <array>
 #include <cerrno>
-#include <charconv>
-#include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <system_error>
-#include <vector>
 
-#include <tbb/parallel_invoke.h>
-
-#include "image_file.hpp"
-#include "map_encoding.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/core/staged_files.hpp"
-#include "texgen/core/text_file.hpp"
 #include "texgen/core/texture_set.hpp"
+#include "texgen/core/texture_set_stream.hpp"
 
 namespace texgen::core {
 
@@ -55,38 +46,30 @@ void check_texture_set(const TextureSet& set) {
   }
 }
 
-/// The double with the shortest decimal form that rounds to `value`: 0.002f -> 0.002, not
-/// 0.0020000000949949026, so the manifest shows the amplitude as it was given.
-double shortest_double(float value) {
-  std::array<char, 32> text{};
-  const auto result = std::to_chars(text.data(), text.data() + text.size(), value);
-  double shortest = 0.0;
-  std::from_chars(text.data(), result.ptr, shortest);
-  return shortest;
-}
+/// The map's float pixels, contiguous: its own when it holds them so, else a float copy.
+struct FloatPixels {
+  const float* data = nullptr;
+  OIIO::ImageBuf copy;
+};
 
-double milliseconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
-nlohmann::json complete_manifest(const TextureSet& set) {
-  nlohmann::json manifest = set.manifest.is_object() ? set.manifest : nlohmann::json::object();
-  manifest["files"] = {{"basecolor", set.name + "_basecolor.png"},
-                       {"height", set.name + "_height.png"},
-                       {"normal", set.name + "_normal.png"},
-                       {"displacement", set.name + "_displacement.exr"}};
-  manifest["color_spaces"] = {{"basecolor", "sRGB"},
-                              {"height", "linear"},
-                              {"normal", "linear"},
-                              {"displacement", "linear"}};
-  const double amplitude = shortest_double(set.height_amplitude);
-  manifest["height_encoding"] = {{"mid_level", 0.5},
-                                 {"scale", 2.0 * amplitude},
-                                 {"amplitude", amplitude},
-                                 {"unit", "object units"}};
-  manifest["normal_convention"] = "OpenGL (+X right, +Y up), tangent space";
-  return manifest;
+FloatPixels float_pixels(const OIIO::ImageBuf& map, const char* which) {
+  FloatPixels pixels;
+  const OIIO::ImageSpec& spec = map.spec();
+  const bool contiguous =
+      map.localpixels() != nullptr && spec.format == OIIO::TypeDesc::FLOAT &&
+      map.pixel_stride() == static_cast<OIIO::stride_t>(spec.pixel_bytes()) &&
+      map.scanline_stride() == static_cast<OIIO::stride_t>(spec.scanline_bytes());
+  if (contiguous) {
+    pixels.data = static_cast<const float*>(map.localpixels());
+    return pixels;
+  }
+  OIIO::ImageSpec float_spec(spec.width, spec.height, spec.nchannels, OIIO::TypeDesc::FLOAT);
+  pixels.copy.reset(float_spec);
+  if (!pixels.copy.copy_pixels(map)) {
+    throw Error(std::string("texture set ") + which + " map", "cannot read its pixels");
+  }
+  pixels.data = static_cast<const float*>(pixels.copy.localpixels());
+  return pixels;
 }
 
 }  // namespace
@@ -114,56 +97,32 @@ void prepare_output_folder(const std::filesystem::path& dir) {
   }
 }
 
-void stage_texture_set(const TextureSet& set, StagedFiles& staged) {
+void stage_texture_set(const TextureSet& set, StagedFiles& staged,
+                       const TextureSetWriteOptions& options) {
   check_texture_set(set);
-
-  using detail::ImageFileFormat;
-  const ImageFileFormat srgb8{"png", OIIO::TypeDesc::UINT8, "sRGB"};
-  const ImageFileFormat linear16{"png", OIIO::TypeDesc::UINT16, "Linear"};
-  const ImageFileFormat linear8{"png", OIIO::TypeDesc::UINT8, "Linear"};
-  const ImageFileFormat float32{"openexr", OIIO::TypeDesc::FLOAT, "Linear"};
-
-  const auto start = std::chrono::steady_clock::now();
-  struct MapFile {
-    std::string name;
-    std::filesystem::path temporary;
-  };
-  // Staged up front: StagedFiles is not thread-safe, the writes below run in parallel.
-  std::vector<MapFile> files;
-  for (const char* suffix : {"_basecolor.png", "_height.png", "_normal.png", "_displacement.exr"}) {
-    const std::string name = set.name + suffix;
-    files.push_back({name, staged.stage(name)});
-  }
-  const auto write_map = [&](const MapFile& file, const OIIO::ImageBuf& image,
-                             const ImageFileFormat& format) {
-    detail::write_image_file(image, file.temporary, format, staged.final_path(file.name));
-  };
-  // Each encoded map (8 or 16 bits) lives only while it is written.
-  tbb::parallel_invoke(
-      [&] { write_map(files[0], detail::encode_basecolor(set.basecolor), srgb8); },
-      [&] {
-        write_map(files[1], detail::encode_height_map(set.height, set.height_amplitude), linear16);
-      },
-      [&] { write_map(files[2], detail::encode_normal_map(set.normal), linear8); },
-      [&] { write_map(files[3], set.height, float32); });
-
-  nlohmann::json manifest = complete_manifest(set);
-  if (!manifest["timings_ms"].is_object()) {
-    manifest["timings_ms"] = nlohmann::json::object();
-  }
-  manifest["timings_ms"]["write_maps"] = milliseconds_since(start);
-  const std::string manifest_name = set.name + ".json";
-  const std::string manifest_text =
-      manifest.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-  detail::write_text_file(manifest_text, staged.stage(manifest_name, StagedRole::marker),
-                          staged.final_path(manifest_name));
+  check_write_options(options);
+  const OIIO::ROI roi = set.basecolor.roi();
+  const FloatPixels color = float_pixels(set.basecolor, "basecolor");
+  const FloatPixels height = float_pixels(set.height, "height");
+  const FloatPixels normal = float_pixels(set.normal, "normal");
+  TextureSetStream stream(staged, set.name, roi.width(), roi.height(), set.height_amplitude,
+                          options);
+  const auto width = static_cast<std::size_t>(roi.width());
+  stream_texture_set(stream, [&](int y, int rows, BandStorage&) {
+    (void)rows;
+    const std::size_t first = static_cast<std::size_t>(y) * width;
+    return MapRows{y, rows, color.data + 3 * first, height.data + first, normal.data + 3 * first};
+  });
+  stream.finish(set.manifest);
 }
 
-void write_texture_set(const TextureSet& set, const std::filesystem::path& dir) {
+void write_texture_set(const TextureSet& set, const std::filesystem::path& dir,
+                       const TextureSetWriteOptions& options) {
   check_texture_set(set);
+  check_write_options(options);
   prepare_output_folder(dir);
   StagedFiles staged(dir);
-  stage_texture_set(set, staged);
+  stage_texture_set(set, staged, options);
   staged.commit();
 }
 

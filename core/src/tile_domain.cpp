@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -19,6 +20,7 @@
 
 #include "texgen/core/error.hpp"
 #include "texgen/core/tangent_space_normal.hpp"
+#include "texgen/core/texture_set_stream.hpp"
 
 namespace texgen::core {
 
@@ -140,9 +142,10 @@ struct MapPointers {
   float* normal;
 };
 
-/// Renders region row `row` (region-relative) into the maps.
-void bake_row(const Field& field, const TileLayout& layout, int row, const MapPointers& maps,
-              std::vector<SurfaceSample>& samples, std::vector<FieldSample>& results) {
+/// Renders region row `row` (region-relative) into row `store_row` of the maps.
+void bake_row(const Field& field, const TileLayout& layout, int row, int store_row,
+              const MapPointers& maps, std::vector<SurfaceSample>& samples,
+              std::vector<FieldSample>& results) {
   const int width = layout.region.width;
   const int j = layout.region.y + row;
   for (int start = 0; start < width; start += kChunk) {
@@ -157,8 +160,9 @@ void bake_row(const Field& field, const TileLayout& layout, int row, const MapPo
     if (!field.has_analytic_gradient()) {
       fill_numeric_gradients(field, in, out);
     }
-    const std::size_t first = static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
-                              static_cast<std::size_t>(start);
+    const std::size_t first =
+        static_cast<std::size_t>(store_row) * static_cast<std::size_t>(width) +
+        static_cast<std::size_t>(start);
     for (std::size_t c = 0; c < n; ++c) {
       const std::size_t texel = first + c;
       const glm::vec3 normal = tangent_space_normal(out[c].height_gradient, in[c]);
@@ -176,12 +180,7 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
-}  // namespace
-
-TextureSet bake_tile(const Field& field, const TileDomain& domain, int threads,
-                     Progress& progress) {
-  const auto start = std::chrono::steady_clock::now();
-  const PixelRegion region = resolve_region(domain);
+void check_bake(const Field& field, int threads) {
   if (threads < 0) {
     throw Error("thread count " + std::to_string(threads), "must be >= 0 (0 = all cores)");
   }
@@ -190,6 +189,34 @@ TextureSet bake_tile(const Field& field, const TileDomain& domain, int threads,
     throw Error("height amplitude of " + field.generator(),
                 "must be a finite number >= 0, got " + std::to_string(amplitude));
   }
+}
+
+TileLayout tile_layout(const TileDomain& domain, const PixelRegion& region) {
+  return TileLayout{region, domain.size, domain.extent, domain.z,
+                    static_cast<float>(domain.extent / static_cast<double>(domain.size))};
+}
+
+nlohmann::json bake_manifest(const Field& field, const TileDomain& domain,
+                             const PixelRegion& region) {
+  return {
+      {"generator", field.generator()},
+      {"parameters", field.parameters()},
+      {"size", domain.size},
+      {"region",
+       {{"x", region.x}, {"y", region.y}, {"width", region.width}, {"height", region.height}}},
+      {"extent", domain.extent},
+      {"z", domain.z},
+  };
+}
+
+}  // namespace
+
+TextureSet bake_tile(const Field& field, const TileDomain& domain, int threads,
+                     Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const PixelRegion region = resolve_region(domain);
+  check_bake(field, threads);
+  const float amplitude = field.height_amplitude();
   check_memory(region);
 
   TextureSet set;
@@ -204,8 +231,7 @@ TextureSet bake_tile(const Field& field, const TileDomain& domain, int threads,
     throw Error("region " + region_text(region), "cannot allocate the maps");
   }
 
-  const TileLayout layout{region, domain.size, domain.extent, domain.z,
-                          static_cast<float>(domain.extent / static_cast<double>(domain.size))};
+  const TileLayout layout = tile_layout(domain, region);
   tbb::task_arena arena(threads == 0 ? tbb::task_arena::automatic : threads);
   arena.execute([&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, region.height),
@@ -214,23 +240,54 @@ TextureSet bake_tile(const Field& field, const TileDomain& domain, int threads,
                         std::vector<SurfaceSample> samples(chunk);
                         std::vector<FieldSample> results(chunk);
                         for (int row = rows.begin(); row != rows.end(); ++row) {
-                          bake_row(field, layout, row, maps, samples, results);
+                          bake_row(field, layout, row, row, maps, samples, results);
                           progress.advance(1);
                         }
                       });
   });
 
-  set.manifest = {
-      {"generator", field.generator()},
-      {"parameters", field.parameters()},
-      {"size", domain.size},
-      {"region",
-       {{"x", region.x}, {"y", region.y}, {"width", region.width}, {"height", region.height}}},
-      {"extent", domain.extent},
-      {"z", domain.z},
-      {"timings_ms", {{"bake", milliseconds_since(start)}}},
-  };
+  set.manifest = bake_manifest(field, domain, region);
+  set.manifest["timings_ms"] = {{"bake", milliseconds_since(start)}};
   return set;
+}
+
+nlohmann::json bake_tile_into(const Field& field, const TileDomain& domain, int threads,
+                              Progress& progress, TextureSetStream& stream) {
+  const auto start = std::chrono::steady_clock::now();
+  const PixelRegion region = resolve_region(domain);
+  check_bake(field, threads);
+  if (stream.width() != region.width || stream.height() != region.height) {
+    throw Error("region " + region_text(region),
+                "differs in size from the texture set stream it is baked into");
+  }
+  const TileLayout layout = tile_layout(domain, region);
+  const auto width = static_cast<std::size_t>(region.width);
+  std::atomic<std::int64_t> bake_ns{0};
+  tbb::task_arena arena(threads == 0 ? tbb::task_arena::automatic : threads);
+  arena.execute([&] {
+    stream_texture_set(stream, [&](int y, int rows, BandStorage& storage) {
+      const auto band_start = std::chrono::steady_clock::now();
+      const std::size_t texels = width * static_cast<std::size_t>(rows);
+      storage.color.resize(3 * texels);
+      storage.height.resize(texels);
+      storage.normal.resize(3 * texels);
+      const MapPointers maps{storage.color.data(), storage.height.data(), storage.normal.data()};
+      thread_local std::vector<SurfaceSample> samples(static_cast<std::size_t>(kChunk));
+      thread_local std::vector<FieldSample> results(static_cast<std::size_t>(kChunk));
+      for (int r = 0; r < rows; ++r) {
+        bake_row(field, layout, y + r, r, maps, samples, results);
+        progress.advance(1);
+      }
+      bake_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(
+                     std::chrono::steady_clock::now() - band_start)
+                     .count();
+      return MapRows{y, rows, maps.color, maps.height, maps.normal};
+    });
+  });
+  nlohmann::json manifest = bake_manifest(field, domain, region);
+  manifest["timings_ms"] = {{"bake_and_write", milliseconds_since(start)},
+                            {"bake", static_cast<double>(bake_ns.load()) * 1e-6}};
+  return manifest;
 }
 
 }  // namespace texgen::core

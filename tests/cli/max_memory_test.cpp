@@ -29,7 +29,9 @@ TEST(CliMaxMemory, EachBigJobOverTheLimitIsRefusedInOneLineNamingTheFiguresAndAS
     std::string hint;
   };
   for (const Case& job :
-       {Case{"--max-memory 2G solid marble --size 16384 -o out", "use --size "},
+       // solid streams its maps, so its estimate grows with the width and the thread count
+       // only: 204 MiB at 16384 on 2 threads, 182 MiB at 8192.
+       {Case{"--threads 2 --max-memory 190M solid marble --size 16384 -o out", "use --size 8192"},
         Case{"mesh --displace --size 4096 --max-memory 1G -o out", "raise --max-memory"},
         Case{"preview set --size 8192 --spp 16 --max-memory 512M -o out.png", "use --size "}}) {
     const std::string line = expect_refused(sandbox, job.arguments);

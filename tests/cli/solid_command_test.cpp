@@ -76,7 +76,11 @@ TEST(CliSolid, ManifestRecordsEverythingNeededToReproduceTheSet) {
   EXPECT_EQ(m.at("region"), (nlohmann::json{{"x", 0}, {"y", 0}, {"width", 32}, {"height", 32}}));
   EXPECT_EQ(m.at("extent"), 1.0);
   EXPECT_TRUE(m.at("timings_ms").at("bake").is_number());
+  EXPECT_TRUE(m.at("timings_ms").at("bake_and_write").is_number());
   EXPECT_EQ(m.at("command_line").back(), "out");
+  EXPECT_EQ(m.at("file_bytes").at("basecolor"),
+            std::filesystem::file_size(sandbox.work() / "out" / "marble_basecolor.png"));
+  EXPECT_EQ(m.at("compression"), (nlohmann::json{{"png_level", 1}, {"exr", "none"}}));
   EXPECT_EQ(m.at("files").at("height"), "marble_height.png");
   EXPECT_EQ(m.at("color_spaces").at("basecolor"), "sRGB");
   EXPECT_GT(m.at("height_encoding").at("scale").get<double>(), 0.0);

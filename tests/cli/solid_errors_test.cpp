@@ -28,6 +28,20 @@ TEST(CliSolidErrors, RegionsOutsideTheImageOrMalformedAreRefused) {
   }
 }
 
+TEST(CliSolidErrors, CompressionsOutsideTheirRangeAreRefusedNamingTheOption) {
+  Sandbox sandbox;
+  for (const char* level : {"10", "-1", "abc", "1.5"}) {
+    const std::string line = expect_refused(
+        sandbox, std::string("solid marble --size 8 -o out --png-compression ") + level);
+    EXPECT_NE(line.find("--png-compression"), std::string::npos) << line;
+  }
+  for (const char* name : {"dwaa", "b44", "ZIP", ""}) {
+    const std::string line = expect_refused(
+        sandbox, std::string("solid marble --size 8 -o out --exr-compression '") + name + "'");
+    EXPECT_NE(line.find("--exr-compression"), std::string::npos) << line;
+  }
+}
+
 TEST(CliSolidErrors, NonPositiveExtentIsRefused) {
   Sandbox sandbox;
   expect_refused(sandbox, "solid marble --size 8 -o out --extent 0");

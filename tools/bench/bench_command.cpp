@@ -6,6 +6,7 @@
 #include "bench_noise_command.hpp"
 #include "bench_rd_command.hpp"
 #include "bench_render_command.hpp"
+#include "bench_set_command.hpp"
 #include "bench_synth_command.hpp"
 #include "global_options.hpp"
 
@@ -19,6 +20,7 @@ void register_bench(CLI::App& app, const GlobalOptions& global) {
   register_bench_render(*bench, global);
   register_bench_rd(*bench, global);
   register_bench_synth(*bench, global);
+  register_bench_set(*bench, global);
 }
 
 }  // namespace texgen::cli

@@ -1,14 +1,10 @@
 // POV-Ray as a benchmark peer: locating it, the .pov text of the comparison scene, and timed
-// runs of the whole povray process (fork, exec, wait) in a scratch folder.
+// runs of the whole povray process (bench::run_child) in a scratch folder.
 
 #include "bench_render_povray.hpp"
 
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -20,6 +16,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "child_process.hpp"
 #include "texgen/core/error.hpp"
 
 namespace texgen::bench {
@@ -84,15 +81,6 @@ std::string read_file(const fs::path& path) {
   std::ostringstream text;
   text << file.rdbuf();
   return text.str();
-}
-
-std::string last_line(const std::string& text) {
-  std::istringstream lines(text);
-  std::string last;
-  for (std::string line; std::getline(lines, line);) {
-    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
-  }
-  return last;
 }
 
 }  // namespace
@@ -175,39 +163,9 @@ PovrayRun run_povray(const fs::path& executable, const fs::path& folder,
                                      "File_Gamma=sRGB",
                                      "-D",  // no preview window
                                      "-P"};
-  std::vector<char*> argv;
-  for (std::string& a : arguments) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const fs::path log = folder / "povray.log";
-
-  const auto start = std::chrono::steady_clock::now();
-  const pid_t child = ::fork();
-  if (child < 0) throw core::Error("povray", "cannot fork to run it");
-  if (child == 0) {
-    // Only async-signal-safe calls between fork and exec.
-    if (::chdir(folder.c_str()) != 0) ::_exit(126);
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd < 0) ::_exit(126);
-    ::dup2(fd, 1);
-    ::dup2(fd, 2);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  while (::waitpid(child, &status, 0) < 0) {
-    if (errno != EINTR) throw core::Error("povray", "lost track of its process");
-  }
   PovrayRun run;
-  run.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  const std::string output = read_file(log);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    throw core::Error(executable.string(),
-                      "exited with status " +
-                          std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ": " +
-                          last_line(output) + " (log: " + log.string() + ")");
-  }
+  run.wall_seconds = run_child(arguments, folder, folder / "povray.log").wall_seconds;
+  const std::string output = read_file(folder / "povray.log");
   std::smatch match;
   if (std::regex_search(output, match, std::regex(R"(Ray Tracer Version (\S+))"))) {
     run.version = match[1];

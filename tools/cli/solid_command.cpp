@@ -26,9 +26,12 @@
 #include "texgen/core/error.hpp"
 #include "texgen/core/memory_budget.hpp"
 #include "texgen/core/progress.hpp"
+#include "texgen/core/staged_files.hpp"
 #include "texgen/core/texture_set.hpp"
+#include "texgen/core/texture_set_stream.hpp"
 #include "texgen/core/tile_domain.hpp"
 #include "texgen/procedural/solid.hpp"
+#include "write_options.hpp"
 
 namespace texgen::cli {
 
@@ -49,6 +52,7 @@ struct SolidRequest {
   std::string name;
   bool list = false;
   const CLI::Option* tile_period_option = nullptr;
+  core::TextureSetWriteOptions write;
 };
 
 /// `value` as %g ("0", "1.5", "nan") for messages.
@@ -84,6 +88,18 @@ double milliseconds_since(std::chrono::steady_clock::time_point start) {
       .count();
 }
 
+/// "basecolor 5.9 MB, height 6.8 MB, normal 5.7 MB, displacement 16.8 MB" from "file_bytes".
+std::string files_text(const nlohmann::json& bytes) {
+  std::string text;
+  for (const char* key : {"basecolor", "height", "normal", "displacement"}) {
+    char figure[64];
+    std::snprintf(figure, sizeof figure, "%s%s %.1f MB", text.empty() ? "" : ", ", key,
+                  bytes.at(key).get<double>() / 1e6);
+    text += figure;
+  }
+  return text;
+}
+
 void run_solid(const SolidRequest& request, const GlobalOptions& global) {
   if (request.list) {
     if (request.pattern.empty()) {
@@ -116,11 +132,14 @@ void run_solid(const SolidRequest& request, const GlobalOptions& global) {
     domain.region = core::PixelRegion{0, 0, request.size, request.size};
   }
 
+  core::check_write_options(request.write);
   const core::PixelRegion region = domain.region;
+  const int threads =
+      global.threads == 0 ? tbb::this_task_arena::max_concurrency() : global.threads;
   require_memory_limit(global, "texgen solid --size " + std::to_string(request.size), request.size,
                        "--size", [&](int size) {
-                         return core::texture_set_peak_bytes(std::min(region.width, size),
-                                                             std::min(region.height, size));
+                         return core::streamed_texture_set_peak_bytes(
+                             std::min(region.width, size), std::min(region.height, size), threads);
                        });
 
   const auto setup_start = std::chrono::steady_clock::now();
@@ -135,9 +154,12 @@ void run_solid(const SolidRequest& request, const GlobalOptions& global) {
 
   core::Progress progress("texgen solid " + pattern, static_cast<std::size_t>(domain.region.height),
                           !global.quiet);
-  core::TextureSet set = core::bake_tile(*choice.field, domain, global.threads, progress);
-  set.name = name;
-  nlohmann::json& manifest = set.manifest;
+  // Baked and written band by band: the maps are never whole in memory.
+  core::StagedFiles staged(request.output);
+  core::TextureSetStream stream(staged, name, region.width, region.height,
+                                choice.field->height_amplitude(), request.write);
+  nlohmann::json manifest =
+      core::bake_tile_into(*choice.field, domain, global.threads, progress, stream);
   record_run(manifest, choice.seed, image_wraps(domain.extent, resolve_tile_period(request)),
              global);
   manifest["tile_period"] = resolve_tile_period(request);
@@ -145,15 +167,15 @@ void run_solid(const SolidRequest& request, const GlobalOptions& global) {
   if (choice.preset) {
     manifest["preset"] = request.field.preset;
   }
-  // The writer's parallelism stays within --threads too.
-  tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
-  arena.execute([&] { core::write_texture_set(set, request.output); });
+  const nlohmann::json written = stream.finish(manifest);
+  staged.commit();
   output.keep();
   if (!global.quiet) {
     const std::filesystem::path prefix = std::filesystem::path(request.output) / name;
     std::cout << "wrote " << prefix.string() << "_{basecolor,height,normal}.png, "
               << prefix.string() << "_displacement.exr, " << prefix.string() << ".json ("
               << domain.region.width << "x" << domain.region.height << " px, "
+              << files_text(written.at("file_bytes")) << ", "
               << static_cast<long>(milliseconds_since(setup_start)) << " ms)\n";
   }
 }
@@ -191,6 +213,7 @@ void register_solid(CLI::App& app, const GlobalOptions& global) {
                        "repeats (implies tiling; default: the extent with --tileable)")
           ->type_name("P");
   add_solid_field_options(*solid, request->field);
+  add_write_options(*solid, request->write);
   solid
       ->add_option("--region", request->region,
                    "Render only x,y,width,height (pixels, origin top-left) of the full image; "

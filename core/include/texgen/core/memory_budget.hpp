@@ -42,6 +42,12 @@ void require_within_memory_limit(const std::string& job, long double bytes, std:
 /// for the program itself.
 long double texture_set_peak_bytes(long double width, long double height);
 
+/// Peak bytes of baking a width x height tile straight into its files band by band
+/// (core::bake_tile_into) on `threads` workers: about 2 x threads + 2 bands in flight, each
+/// max(8 rows, 65536 texels) of float maps, encoded rows and compressed bands (56 bytes a
+/// texel), plus the fixed allowance. Grows with the width only.
+long double streamed_texture_set_peak_bytes(long double width, long double height, int threads);
+
 /// The fixed allowance in every estimate: the program, its libraries and thread stacks.
 inline constexpr long double kProgramBaseBytes = 160.0L * 1024.0L * 1024.0L;
 

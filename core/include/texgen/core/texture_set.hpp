@@ -24,6 +24,21 @@ struct TextureSet {
   nlohmann::json manifest = nlohmann::json::object();
 };
 
+/// How the files of a set are compressed. Every choice is lossless and standard: the maps
+/// decode to the same values whatever the levels, in any PNG or OpenEXR reader.
+struct TextureSetWriteOptions {
+  /// PNG deflate level, 0..9: 0 stores, 1-3 use ISA-L's igzip (fast), 4-9 zlib (a few
+  /// percent smaller, several times slower); see docs/benchmarks.md. Default 1.
+  int png_compression = 1;
+  /// OpenEXR compression of the displacement map: "none", "rle", "zips", "zip" or "piz"
+  /// (all lossless; float noise compresses by 0-10%, at 1-5x the write time). Default "none".
+  std::string exr_compression = "none";
+};
+
+/// Throws core::Error naming the option (--png-compression, --exr-compression) and its valid
+/// values when `options` are out of range.
+void check_write_options(const TextureSetWriteOptions& options);
+
 /// Checks that `name` can prefix the set's files: non-empty, not "." or "..", no '/' or '\\'.
 /// Throws core::Error otherwise.
 void check_texture_set_name(const std::string& name);
@@ -39,14 +54,17 @@ void prepare_output_folder(const std::filesystem::path& dir);
 /// written under temporary names and renamed only when every one succeeded, so a failure
 /// leaves no partial set. Throws core::Error naming the file and the reason.
 /// The manifest gains "files", "color_spaces", "height_encoding", "normal_convention" and
-/// "timings_ms"."write_maps". The maps are encoded and written in parallel (TBB, in the
-/// caller's task arena); the bytes do not depend on it.
-void write_texture_set(const TextureSet& set, const std::filesystem::path& dir);
+/// "timings_ms"."write_maps", "file_bytes" (each file's size) and "compression". The maps
+/// are encoded and written in parallel, in row bands (TBB, in the caller's task arena); the
+/// bytes do not depend on the thread count.
+void write_texture_set(const TextureSet& set, const std::filesystem::path& dir,
+                       const TextureSetWriteOptions& options = {});
 
 class StagedFiles;
 /// Writes the set's files (as write_texture_set does) as temporaries of `staged`, to be
 /// renamed with other files (a textured mesh, say) by one StagedFiles::commit(). The folder
 /// must exist. Throws core::Error naming the file and the reason.
-void stage_texture_set(const TextureSet& set, StagedFiles& staged);
+void stage_texture_set(const TextureSet& set, StagedFiles& staged,
+                       const TextureSetWriteOptions& options = {});
 
 }  // namespace texgen::core

@@ -37,4 +37,17 @@ struct TileDomain {
 /// image, threads < 0 or maps larger than the machine's memory.
 TextureSet bake_tile(const Field& field, const TileDomain& domain, int threads, Progress& progress);
 
+class TextureSetStream;
+
+/// Bakes as bake_tile does, band by band straight into `stream` (made for the region's size
+/// and field.height_amplitude()), so the float maps are never whole in memory: each band is
+/// baked, encoded and compressed by one worker while others bake and write other bands,
+/// with `threads` worker threads (0 = all cores). The files equal write_texture_set of
+/// bake_tile's set, byte for byte. Returns the manifest bake_tile's set would hold, its
+/// timings_ms being "bake_and_write" (wall) and "bake" (baking alone, milliseconds summed
+/// over the workers: it overlaps the writing).
+/// Call stream.finish() with it. Throws as bake_tile does, or when the sizes differ.
+nlohmann::json bake_tile_into(const Field& field, const TileDomain& domain, int threads,
+                              Progress& progress, TextureSetStream& stream);
+
 }  // namespace texgen::core
