@@ -130,6 +130,12 @@ void PngStream::append(const PngBand& band) {
       adler32_combine(adler_, band.adler, static_cast<z_off_t>(band.filtered_bytes)));
 }
 
+void PngStream::flush() {
+  if (std::fflush(file_) != 0) {
+    throw Error(reported_path_.string(), std::string("cannot write: ") + std::strerror(errno));
+  }
+}
+
 std::uint64_t PngStream::finish() {
   std::vector<std::uint8_t> adler;
   put32(adler, adler_);

@@ -60,6 +60,9 @@ class PngStream {
   /// Appends the next band's chunk (bands in order, the last one encoded with last = true).
   void append(const PngBand& band);
 
+  /// Hands the buffered bytes to the operating system. Throws core::Error.
+  void flush();
+
   /// Writes the Adler-32 and IEND, closes the file and returns its size in bytes.
   std::uint64_t finish();
 

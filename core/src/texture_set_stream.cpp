@@ -21,6 +21,7 @@
 #include "texgen/core/staged_files.hpp"
 #include "texgen/core/text_file.hpp"
 #include "texture_set_manifest.hpp"
+#include "writeback.hpp"
 
 namespace texgen::core {
 
@@ -60,6 +61,7 @@ struct TextureSetStream::Impl {
   std::array<std::string, 4> file_names;
   std::vector<std::unique_ptr<detail::PngStream>> pngs;
   std::unique_ptr<detail::ExrStream> exr;
+  std::vector<std::unique_ptr<detail::Writeback>> writebacks;  ///< the four files, in order
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
 
   Impl(StagedFiles& s, std::string n) : staged(s), name(std::move(n)) {}
@@ -126,6 +128,9 @@ TextureSetStream::TextureSetStream(StagedFiles& staged, std::string name, int wi
   impl.exr =
       std::make_unique<detail::ExrStream>(temporaries[3], width, height, options.exr_compression,
                                           staged.final_path(impl.file_names[3]));
+  for (const std::filesystem::path& temporary : temporaries) {
+    impl.writebacks.push_back(std::make_unique<detail::Writeback>(temporary));
+  }
 }
 
 TextureSetStream::~TextureSetStream() = default;
@@ -197,14 +202,22 @@ void stream_texture_set(
     impl.encode(*band);
     return band;
   };
+  // Every few bands the written bytes start on their way to disk, so the commit's fsync
+  // finds little left to wait for.
+  const auto writeback_due = [](const Band* band) { return band->index % 8 == 7; };
   const auto png_stage = [&](std::size_t map) {
-    return [&impl, map](Band* band) -> Band* {
+    return [&impl, map, writeback_due](Band* band) -> Band* {
       impl.pngs[map]->append(band->png[map]);
+      if (writeback_due(band)) {
+        impl.pngs[map]->flush();
+        impl.writebacks[map]->start();
+      }
       return band;
     };
   };
   const auto exr_stage = [&](Band* band) {
     impl.exr->append(band->rows.y, band->rows.rows, band->rows.height);
+    if (writeback_due(band)) impl.writebacks[3]->start();
     spare.push(band);
   };
   using tbb::filter_mode;

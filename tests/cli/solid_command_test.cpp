@@ -80,7 +80,7 @@ TEST(CliSolid, ManifestRecordsEverythingNeededToReproduceTheSet) {
   EXPECT_EQ(m.at("command_line").back(), "out");
   EXPECT_EQ(m.at("file_bytes").at("basecolor"),
             std::filesystem::file_size(sandbox.work() / "out" / "marble_basecolor.png"));
-  EXPECT_EQ(m.at("compression"), (nlohmann::json{{"png_level", 1}, {"exr", "none"}}));
+  EXPECT_EQ(m.at("compression"), (nlohmann::json{{"png_level", 2}, {"exr", "none"}}));
   EXPECT_EQ(m.at("files").at("height"), "marble_height.png");
   EXPECT_EQ(m.at("color_spaces").at("basecolor"), "sRGB");
   EXPECT_GT(m.at("height_encoding").at("scale").get<double>(), 0.0);

@@ -70,5 +70,22 @@ TEST(MemoryBudget, TextureSetEstimateGrowsWithThePixelsAndKeepsTheProgramAllowan
               1.0);
 }
 
+TEST(MemoryBudget, StreamedSetEstimateGrowsWithTheWidthAndThreadsOnly) {
+  const auto extra = [](long double width, long double height, int threads) {
+    return static_cast<double>(streamed_texture_set_peak_bytes(width, height, threads) -
+                               kProgramBaseBytes);
+  };
+  EXPECT_GT(extra(1, 1, 1), 0.0);
+  // Bands of 65536 texels up to 8192 wide: the height and the width up to there do not count.
+  EXPECT_DOUBLE_EQ(extra(2048, 2048, 2), extra(8192, 8192, 2));
+  EXPECT_DOUBLE_EQ(extra(8192, 100, 2), extra(8192, 30000, 2));
+  // Wider images have bands of 8 rows: twice the width, twice the bands' bytes.
+  EXPECT_DOUBLE_EQ(extra(32768, 32768, 2), 2.0 * extra(16384, 16384, 2));
+  // 2 x threads + 2 bands in flight.
+  EXPECT_DOUBLE_EQ(extra(8192, 8192, 4) / extra(8192, 8192, 1), 10.0 / 4.0);
+  // An image smaller than a band holds just itself per band.
+  EXPECT_DOUBLE_EQ(extra(16, 16, 1), 4.0 * 16 * 16 * 56);
+}
+
 }  // namespace
 }  // namespace texgen::core

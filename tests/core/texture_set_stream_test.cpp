@@ -167,7 +167,7 @@ TEST(TextureSetStream, BakingIntoTheFilesEqualsBakingThenWriting) {
       }
       EXPECT_EQ(written.at("file_bytes").at("basecolor").get<std::uintmax_t>(),
                 std::filesystem::file_size(streamed.path() / "wave_basecolor.png"));
-      EXPECT_EQ(written.at("compression").at("png_level"), 1);
+      EXPECT_EQ(written.at("compression").at("png_level"), 2);
       EXPECT_EQ(written.at("compression").at("exr"), "none");
     }
   }

@@ -155,6 +155,16 @@ void run_bench_set(const BenchSetOptions& options, const GlobalOptions& global) 
   const std::string edge = std::to_string(options.size);
   const std::unique_ptr<core::Field> field = granite();
 
+  // The large set as a command of its own: wall and peak memory. First, while this process
+  // is small: a child's ru_maxrss counts the pages it shared with its parent before exec.
+  bench::ChildRun large;
+  if (options.large_size > 0) {
+    large =
+        bench::run_child({self.string(), "--threads", std::to_string(threads), "--quiet", "solid",
+                          "granite", "--size", std::to_string(options.large_size), "-o", "large"},
+                         scratch.path(), scratch.path() / "large.log");
+    fs::remove_all(scratch.path() / "large");
+  }
   // Start-up: the whole process for `texgen --version`.
   std::vector<double> startup;
   for (int r = 0; r < options.repeats; ++r) {
@@ -186,15 +196,6 @@ void run_bench_set(const BenchSetOptions& options, const GlobalOptions& global) 
     process.push_back(
         bench::run_child(solid_args, scratch.path(), scratch.path() / "solid.log").wall_seconds);
   }
-  // The large set as a command of its own: wall and peak memory.
-  bench::ChildRun large;
-  if (options.large_size > 0) {
-    large =
-        bench::run_child({self.string(), "--threads", std::to_string(threads), "--quiet", "solid",
-                          "granite", "--size", std::to_string(options.large_size), "-o", "large"},
-                         scratch.path(), scratch.path() / "large.log");
-    fs::remove_all(scratch.path() / "large");
-  }
   // POV-Ray writing the same granite as one PNG.
   const bench::PovrayLocation povray = bench::locate_povray(options.povray, !options.no_install);
   nlohmann::json povray_s = nullptr;
@@ -219,9 +220,6 @@ void run_bench_set(const BenchSetOptions& options, const GlobalOptions& global) 
       {key + "_wall_s", wall},
       {key + "_process_s", bench::median(process)},
       {key + "_bytes", total_bytes(streamed_manifest)},
-      {large_key + "_wall_s",
-       options.large_size > 0 ? nlohmann::json(large.wall_seconds) : nullptr},
-      {large_key + "_peak_mb", options.large_size > 0 ? nlohmann::json(large.peak_mb) : nullptr},
       {"startup_s", bench::median(startup)},
       {"povray_" + edge + "_s", povray_s},
       {"povray_note", povray.note},
@@ -232,6 +230,10 @@ void run_bench_set(const BenchSetOptions& options, const GlobalOptions& global) 
       {"load_average_before", load_before},
       {"load_average_after", bench::load_average()},
   };
+  if (options.large_size > 0) {
+    result[large_key + "_wall_s"] = large.wall_seconds;
+    result[large_key + "_peak_mb"] = large.peak_mb;
+  }
   if (options.levels) result["levels"] = levels;
 
   char summary[1024];

@@ -28,8 +28,9 @@ struct TextureSet {
 /// decode to the same values whatever the levels, in any PNG or OpenEXR reader.
 struct TextureSetWriteOptions {
   /// PNG deflate level, 0..9: 0 stores, 1-3 use ISA-L's igzip (fast), 4-9 zlib (a few
-  /// percent smaller, several times slower); see docs/benchmarks.md. Default 1.
-  int png_compression = 1;
+  /// percent smaller, 2-20x slower); see docs/benchmarks.md. Default 2: levels 1-3 cost the
+  /// same there, and 2 is within 0.6% of the smallest of them on granite and clouds.
+  int png_compression = 2;
   /// OpenEXR compression of the displacement map: "none", "rle", "zips", "zip" or "piz"
   /// (all lossless; float noise compresses by 0-10%, at 1-5x the write time). Default "none".
   std::string exr_compression = "none";
