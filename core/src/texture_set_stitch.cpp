@@ -6,22 +6,23 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <system_error>
 #include <vector>
 
 #include <OpenImageIO/imageio.h>
-#include <tbb/parallel_for_each.h>
 
-#include "image_file.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/core/staged_files.hpp"
 #include "texgen/core/text_file.hpp"
 #include "texgen/core/texture_set.hpp"
+#include "texgen/core/texture_set_stream.hpp"
 #include "texgen/core/tile_domain.hpp"
 
 namespace texgen::core {
@@ -33,8 +34,8 @@ namespace fs = std::filesystem;
 constexpr std::array<const char*, 4> kMaps = {"basecolor", "height", "normal", "displacement"};
 
 /// Keys that differ from tile to tile of one image.
-constexpr std::array<const char*, 4> kPerTileKeys = {"region", "command_line", "timings_ms",
-                                                     "stitched_from"};
+constexpr std::array<const char*, 5> kPerTileKeys = {"region", "command_line", "timings_ms",
+                                                     "stitched_from", "file_bytes"};
 
 struct Tile {
   fs::path folder;
@@ -202,89 +203,157 @@ void check_coverage(const std::vector<Tile>& tiles, int size) {
                                " (a tile is missing or was not written)");
 }
 
-/// How one map is stored, read from the first tile's file; every tile's file must agree.
-struct MapLayout {
-  std::string file_name;
-  detail::ImageFileFormat format;
-  int channels = 0;
+/// How each map file of a tile is stored: checked against the writer's formats.
+struct MapFormat {
+  const char* map;
+  int channels;
+  OIIO::TypeDesc type;
 };
+constexpr std::array<MapFormat, 4> kFormats = {{{"basecolor", 3, OIIO::TypeDesc::UINT8},
+                                                {"height", 1, OIIO::TypeDesc::UINT16},
+                                                {"normal", 3, OIIO::TypeDesc::UINT8},
+                                                {"displacement", 1, OIIO::TypeDesc::FLOAT}}};
 
-std::string format_name_of(const fs::path& file) {
-  return file.extension() == ".exr" ? "openexr" : "png";
+fs::path map_path(const Tile& tile, const char* map) {
+  return tile.folder / tile.manifest["files"][map].get<std::string>();
 }
 
-MapLayout check_map_files(const std::vector<Tile>& tiles, const char* map) {
-  MapLayout layout;
-  layout.file_name = tiles.front().manifest["files"][map].get<std::string>();
-  const nlohmann::json& spaces = tiles.front().manifest["color_spaces"];
-  const bool srgb = spaces.is_object() && spaces.value(map, "") == "sRGB";
+/// Every tile holds every map at its region's size, stored as the writer stores it.
+void check_map_files(const std::vector<Tile>& tiles) {
   for (const Tile& tile : tiles) {
-    const fs::path path = tile.folder / layout.file_name;
-    auto input = OIIO::ImageInput::open(path.string());
-    if (!input) {
-      throw Error(path.string(), "cannot be read (" + OIIO::geterror() +
-                                     "); the tile set is incomplete: run its job again");
-    }
-    const OIIO::ImageSpec& spec = input->spec();
-    if (spec.width != tile.region.width || spec.height != tile.region.height) {
-      throw Error(path.string(), "is " + std::to_string(spec.width) + "x" +
-                                     std::to_string(spec.height) + " px, its region " +
-                                     region_text(tile.region) + " says otherwise");
-    }
-    if (&tile == &tiles.front()) {
-      layout.format = {format_name_of(path), spec.format, srgb ? "sRGB" : "Linear"};
-      layout.channels = spec.nchannels;
-    } else if (spec.nchannels != layout.channels || spec.format != layout.format.pixel_type) {
-      throw Error(path.string(), "is stored unlike the first tile's " + layout.file_name +
-                                     " (channels or pixel type differ)");
-    }
-  }
-  return layout;
-}
-
-/// Streams one map from the tiles into `temporary`, row by row.
-void stitch_map(const std::vector<Tile>& tiles, const MapLayout& layout, int size,
-                const fs::path& temporary, const fs::path& reported) {
-  auto output = OIIO::ImageOutput::create(layout.format.format_name);
-  if (!output)
-    throw Error(reported.string(), "OpenImageIO cannot write " + layout.format.format_name);
-  OIIO::ImageSpec spec(size, size, layout.channels, layout.format.pixel_type);
-  detail::apply_file_attributes(spec, layout.format);
-  if (!output->open(temporary.string(), spec)) {
-    throw Error(reported.string(), "cannot create: " + output->geterror());
-  }
-  const std::size_t pixel_bytes = spec.pixel_bytes();
-  std::vector<std::byte> row(pixel_bytes * static_cast<std::size_t>(size));
-  std::vector<std::size_t> order(tiles.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return tiles[a].region.y < tiles[b].region.y; });
-  std::vector<std::pair<std::size_t, std::unique_ptr<OIIO::ImageInput>>> open;
-  std::size_t next = 0;
-  for (int y = 0; y < size; ++y) {
-    std::erase_if(open, [&](const auto& entry) {
-      const PixelRegion& r = tiles[entry.first].region;
-      return y >= r.y + r.height;
-    });
-    for (; next < order.size() && tiles[order[next]].region.y == y; ++next) {
-      const fs::path path = tiles[order[next]].folder / layout.file_name;
+    for (const MapFormat& format : kFormats) {
+      const fs::path path = map_path(tile, format.map);
       auto input = OIIO::ImageInput::open(path.string());
-      if (!input) throw Error(path.string(), "cannot be read: " + OIIO::geterror());
-      open.emplace_back(order[next], std::move(input));
-    }
-    for (auto& [index, input] : open) {
-      const PixelRegion& r = tiles[index].region;
-      if (!input->read_scanline(y - r.y, 0, layout.format.pixel_type,
-                                row.data() + pixel_bytes * static_cast<std::size_t>(r.x))) {
-        throw Error((tiles[index].folder / layout.file_name).string(),
-                    "cannot be read: " + input->geterror());
+      if (!input) {
+        throw Error(path.string(), "cannot be read (" + OIIO::geterror() +
+                                       "); the tile set is incomplete: run its job again");
+      }
+      const OIIO::ImageSpec& spec = input->spec();
+      if (spec.width != tile.region.width || spec.height != tile.region.height) {
+        throw Error(path.string(), "is " + std::to_string(spec.width) + "x" +
+                                       std::to_string(spec.height) + " px, its region " +
+                                       region_text(tile.region) + " says otherwise");
+      }
+      if (spec.nchannels != format.channels || spec.format != format.type) {
+        throw Error(path.string(), "is not stored as texgen writes a " + std::string(format.map) +
+                                       " map (" + std::to_string(format.channels) +
+                                       " channels of " + format.type.c_str() + ")");
       }
     }
-    if (!output->write_scanline(y, 0, layout.format.pixel_type, row.data())) {
-      throw Error(reported.string(), "cannot write: " + output->geterror());
+  }
+}
+
+/// The stored 8-bit sRGB value k back to the linear value the writer encodes to k again.
+float srgb8_to_linear(int k) {
+  const double c = k / 255.0;
+  return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+}
+
+/// Reads rows of the tiles' files on demand (one reader at a time), keeping each file open
+/// until all its rows were read, and turns them back into the floats the writer encodes to
+/// the same bytes: sRGB colour inverted exactly, heights from the float displacement map,
+/// normals from their 8-bit values.
+class TileRows {
+ public:
+  TileRows(const std::vector<Tile>& tiles, int size) : tiles_(tiles), size_(size) {
+    inputs_.resize(tiles.size());
+    rows_read_.assign(tiles.size(), 0);
+    for (int k = 0; k < 256; ++k) srgb_[static_cast<std::size_t>(k)] = srgb8_to_linear(k);
+  }
+
+  MapRows read(int y, int rows, BandStorage& storage) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const auto texels = static_cast<std::size_t>(size_) * static_cast<std::size_t>(rows);
+    storage.color.resize(3 * texels);
+    storage.height.resize(texels);
+    storage.normal.resize(3 * texels);
+    for (std::size_t t = 0; t < tiles_.size(); ++t) {
+      const PixelRegion& r = tiles_[t].region;
+      const int y0 = std::max(y, r.y);
+      const int y1 = std::min(y + rows, r.y + r.height);
+      if (y0 >= y1) continue;
+      read_tile(t, y0, y1, y, storage);
+      rows_read_[t] += y1 - y0;
+      if (rows_read_[t] >= r.height) inputs_[t] = {};  // done: close its files
+    }
+    return {y, rows, storage.color.data(), storage.height.data(), storage.normal.data()};
+  }
+
+ private:
+  OIIO::ImageInput& input(std::size_t tile, std::size_t map) {
+    std::unique_ptr<OIIO::ImageInput>& slot = inputs_[tile][map];
+    if (!slot) {
+      const fs::path path = map_path(tiles_[tile], kFormats[map].map);
+      slot = OIIO::ImageInput::open(path.string());
+      if (!slot) throw Error(path.string(), "cannot be read: " + OIIO::geterror());
+    }
+    return *slot;
+  }
+
+  void read_rows(std::size_t tile, std::size_t map, int y0, int y1, void* data) {
+    const PixelRegion& r = tiles_[tile].region;
+    OIIO::ImageInput& in = input(tile, map);
+    if (!in.read_scanlines(0, 0, y0 - r.y, y1 - r.y, 0, 0, kFormats[map].channels,
+                           kFormats[map].type, data)) {
+      throw Error(map_path(tiles_[tile], kFormats[map].map).string(),
+                  "cannot be read: " + in.geterror());
     }
   }
-  if (!output->close()) throw Error(reported.string(), "cannot finish: " + output->geterror());
+
+  void read_tile(std::size_t tile, int y0, int y1, int band_y, BandStorage& storage) {
+    const PixelRegion& r = tiles_[tile].region;
+    const auto width = static_cast<std::size_t>(r.width);
+    const auto count = width * static_cast<std::size_t>(y1 - y0);
+    color_.resize(3 * count);
+    read_rows(tile, 0, y0, y1, color_.data());
+    normal_.resize(3 * count);
+    read_rows(tile, 2, y0, y1, normal_.data());
+    height_.resize(count);
+    read_rows(tile, 3, y0, y1, height_.data());
+    for (int y = y0; y < y1; ++y) {
+      const std::size_t source = static_cast<std::size_t>(y - y0) * width;
+      const std::size_t target =
+          static_cast<std::size_t>(y - band_y) * static_cast<std::size_t>(size_) +
+          static_cast<std::size_t>(r.x);
+      for (std::size_t i = 0; i < width; ++i) {
+        storage.height[target + i] = height_[source + i];
+        for (std::size_t c = 0; c < 3; ++c) {
+          storage.color[3 * (target + i) + c] = srgb_[color_[3 * (source + i) + c]];
+          storage.normal[3 * (target + i) + c] =
+              (static_cast<float>(normal_[3 * (source + i) + c]) / 255.0f - 0.5f) * 2.0f;
+        }
+      }
+    }
+  }
+
+  const std::vector<Tile>& tiles_;
+  int size_;
+  std::mutex mutex_;
+  std::vector<std::array<std::unique_ptr<OIIO::ImageInput>, 4>> inputs_;
+  std::vector<int> rows_read_;
+  std::array<float, 256> srgb_{};
+  std::vector<std::uint8_t> color_, normal_;
+  std::vector<float> height_;
+};
+
+/// The tiles' write options, as their manifests record them (the defaults when absent).
+TextureSetWriteOptions write_options_of(const Tile& tile) {
+  TextureSetWriteOptions options;
+  const nlohmann::json& compression = tile.manifest.value("compression", nlohmann::json());
+  if (compression.is_object()) {
+    options.png_compression = compression.value("png_level", options.png_compression);
+    options.exr_compression = compression.value("exr", options.exr_compression);
+  }
+  return options;
+}
+
+float amplitude_of(const Tile& tile) {
+  const nlohmann::json& encoding = tile.manifest.value("height_encoding", nlohmann::json());
+  if (!encoding.is_object() || !encoding.contains("amplitude") ||
+      !encoding["amplitude"].is_number()) {
+    throw Error(tile.manifest_path.string(), "has no \"height_encoding\".\"amplitude\"");
+  }
+  return encoding["amplitude"].get<float>();
 }
 
 }  // namespace
@@ -296,37 +365,35 @@ StitchedSet stitch_texture_set(const fs::path& tiles_folder, const fs::path& out
   check_same_image(tiles);
   const int size = tiles.front().manifest["size"].get<int>();
   check_coverage(tiles, size);
-  std::vector<MapLayout> layouts;
-  for (const char* map : kMaps) layouts.push_back(check_map_files(tiles, map));
+  check_map_files(tiles);
 
   StitchedSet result;
   result.name = tiles.front().manifest_path.stem().string();
   result.size = size;
   result.tiles = static_cast<int>(tiles.size());
   check_texture_set_name(result.name);
+  const TextureSetWriteOptions options = write_options_of(tiles.front());
+  check_write_options(options);
+  const float amplitude = amplitude_of(tiles.front());
   prepare_output_folder(output_folder);
   StagedFiles staged(output_folder);
-  std::vector<fs::path> temporaries;
-  for (const MapLayout& layout : layouts) temporaries.push_back(staged.stage(layout.file_name));
-  std::vector<std::size_t> maps = {0, 1, 2, 3};
-  tbb::parallel_for_each(maps.begin(), maps.end(), [&](std::size_t i) {
-    stitch_map(tiles, layouts[i], size, temporaries[i], staged.final_path(layouts[i].file_name));
+  TextureSetStream stream(staged, result.name, size, size, amplitude, options);
+  TileRows rows(tiles, size);
+  stream_texture_set(stream, [&](int y, int count, BandStorage& storage) {
+    return rows.read(y, count, storage);
   });
 
   nlohmann::json manifest = tiles.front().manifest;
+  for (const char* key : kPerTileKeys) manifest.erase(key);
   manifest["region"] = {{"x", 0}, {"y", 0}, {"width", size}, {"height", size}};
   manifest["stitched_from"] = {{"tiles", result.tiles}, {"folder", tiles_folder.string()}};
   manifest["timings_ms"] = {
-      {"stitch", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                     .count()}};
-  manifest.erase("command_line");
+      {"stitch",
+       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()}};
   if (manifest_additions.is_object()) manifest.update(manifest_additions);
-  const std::string manifest_name = result.name + ".json";
-  detail::write_text_file(
-      manifest.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n",
-      staged.stage(manifest_name, StagedRole::marker), staged.final_path(manifest_name));
+  stream.finish(manifest);
   staged.commit();
-  result.manifest_path = output_folder / manifest_name;
+  result.manifest_path = output_folder / (result.name + ".json");
   return result;
 }
 
