@@ -40,7 +40,7 @@ void filter_paeth(const std::uint8_t* row, const std::uint8_t* previous, std::si
     const int pc = std::abs(a + b - 2 * c);
     // The spec's order of ties (a, then b, then c), written without branches.
     const int b_or_c = pb <= pc ? b : c;
-    const int predictor = (pa <= pb) & (pa <= pc) ? a : b_or_c;
+    const int predictor = ((pa <= pb) & (pa <= pc)) ? a : b_or_c;
     out[i] = static_cast<std::uint8_t>(row[i] - predictor);
   }
 }

@@ -379,17 +379,16 @@ StitchedSet stitch_texture_set(const fs::path& tiles_folder, const fs::path& out
   StagedFiles staged(output_folder);
   TextureSetStream stream(staged, result.name, size, size, amplitude, options);
   TileRows rows(tiles, size);
-  stream_texture_set(stream, [&](int y, int count, BandStorage& storage) {
-    return rows.read(y, count, storage);
-  });
+  stream_texture_set(
+      stream, [&](int y, int count, BandStorage& storage) { return rows.read(y, count, storage); });
 
   nlohmann::json manifest = tiles.front().manifest;
   for (const char* key : kPerTileKeys) manifest.erase(key);
   manifest["region"] = {{"x", 0}, {"y", 0}, {"width", size}, {"height", size}};
   manifest["stitched_from"] = {{"tiles", result.tiles}, {"folder", tiles_folder.string()}};
   manifest["timings_ms"] = {
-      {"stitch",
-       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count()}};
+      {"stitch", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                     .count()}};
   if (manifest_additions.is_object()) manifest.update(manifest_additions);
   stream.finish(manifest);
   staged.commit();
