@@ -70,6 +70,22 @@ TEST(CliBatch, ReadsStandardInputAndSucceedsWhenEveryJobDoes) {
   EXPECT_TRUE(std::filesystem::exists(sandbox.work() / "x/cells.json"));
 }
 
+TEST(CliBatch, AnEmptyOutputIsTheJobsOwnErrorNotACrashOfTheBatch) {
+  // fuzzer finding: `-o ""` made the clash check's std::filesystem::absolute throw.
+  Sandbox sandbox;
+  sandbox.write_file("jobs.jsonl",
+                     "[\"stitch\", \"t\", \"-o\", \"\"]\n"
+                     "[\"solid\", \"wood\", \"--size\", \"16\", \"-o\", \"\"]\n");
+  const testing::RunResult result = sandbox.run("batch jobs.jsonl");
+  EXPECT_NE(result.exit_code, 0);
+  const std::vector<nlohmann::json> lines = result_lines(result.out);
+  ASSERT_EQ(lines.size(), 2u) << result.out << result.err;
+  for (const nlohmann::json& line : lines) {
+    EXPECT_FALSE(line["ok"].get<bool>());
+    EXPECT_NE(line["error"].get<std::string>().find("no output folder"), std::string::npos) << line;
+  }
+}
+
 TEST(CliBatch, FailFastStopsAtTheFirstFailure) {
   Sandbox sandbox;
   sandbox.write_file("jobs.jsonl",

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
+#include <system_error>
 
 #include <nlohmann/json.hpp>
 
@@ -87,8 +88,11 @@ std::vector<BatchJob> read_batch_jobs(std::istream& input,
   // Two jobs writing the same output would overwrite each other's files: refuse both.
   std::map<std::filesystem::path, int> first_line_of_output;
   for (BatchJob& job : jobs) {
-    if (!job.output || !job.error.empty()) continue;
-    std::filesystem::path key = std::filesystem::absolute(*job.output).lexically_normal();
+    // An empty -o is the subcommand's to refuse ("no output folder"); it clashes with nothing.
+    if (!job.output || job.output->empty() || !job.error.empty()) continue;
+    std::error_code error;
+    std::filesystem::path key = std::filesystem::absolute(*job.output, error).lexically_normal();
+    if (error) continue;
     if (key.has_parent_path() && key.filename().empty()) key = key.parent_path();  // "a/" = "a"
     const auto [slot, inserted] = first_line_of_output.emplace(key, job.line);
     if (!inserted) {
