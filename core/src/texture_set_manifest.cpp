@@ -3,6 +3,10 @@
 #include "texture_set_manifest.hpp"
 
 #include <charconv>
+#include <fstream>
+#include <sstream>
+
+#include "texgen/core/error.hpp"
 
 namespace texgen::core::detail {
 
@@ -43,6 +47,23 @@ nlohmann::json complete_manifest(const nlohmann::json& input, const std::string&
                                  {"amplitude", shortest},
                                  {"unit", "object units"}};
   manifest["normal_convention"] = "OpenGL (+X right, +Y up), tangent space";
+  return manifest;
+}
+
+nlohmann::json read_manifest_file(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
+    throw Error(path.string(), "cannot open the texture set manifest");
+  }
+  std::ostringstream text;
+  text << file.rdbuf();
+  nlohmann::json manifest = nlohmann::json::parse(text.str(), nullptr, false);
+  if (manifest.is_discarded()) {
+    throw Error(path.string(), "the texture set manifest is not valid JSON");
+  }
+  if (!manifest.is_object()) {
+    throw Error(path.string(), "the texture set manifest must be a JSON object");
+  }
   return manifest;
 }
 

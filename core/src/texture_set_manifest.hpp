@@ -2,6 +2,7 @@
 // The file names of a texture set and the manifest entries every writer adds.
 
 #include <array>
+#include <filesystem>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -15,5 +16,9 @@ std::array<std::string, 4> texture_set_file_names(const std::string& name);
 /// "height_encoding" (for `amplitude` object units) and "normal_convention".
 nlohmann::json complete_manifest(const nlohmann::json& manifest, const std::string& name,
                                  float amplitude);
+
+/// The JSON object in the manifest file `path`. Throws core::Error naming the file when it
+/// cannot be opened, is not JSON or is not an object.
+nlohmann::json read_manifest_file(const std::filesystem::path& path);
 
 }  // namespace texgen::core::detail

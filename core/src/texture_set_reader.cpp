@@ -13,6 +13,7 @@
 #include "texgen/core/contained_path.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/core/memory_budget.hpp"
+#include "texture_set_manifest.hpp"
 
 namespace texgen::core {
 
@@ -22,23 +23,6 @@ namespace fs = std::filesystem;
 
 std::string or_unknown(std::string message) {
   return message.empty() ? std::string("unknown OpenImageIO error") : message;
-}
-
-nlohmann::json read_manifest(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) {
-    throw Error(path.string(), "cannot open the texture set manifest");
-  }
-  std::ostringstream text;
-  text << file.rdbuf();
-  nlohmann::json manifest = nlohmann::json::parse(text.str(), nullptr, false);
-  if (manifest.is_discarded()) {
-    throw Error(path.string(), "the texture set manifest is not valid JSON");
-  }
-  if (!manifest.is_object()) {
-    throw Error(path.string(), "the texture set manifest must be a JSON object");
-  }
-  return manifest;
 }
 
 bool looks_like_manifest(const fs::path& path) {
@@ -219,7 +203,7 @@ fs::path find_texture_set_manifest(const fs::path& location, const std::string& 
 TextureSet read_texture_set(const fs::path& location, const std::string& name) {
   const fs::path manifest_path = find_texture_set_manifest(location, name);
   TextureSet set;
-  set.manifest = read_manifest(manifest_path);
+  set.manifest = detail::read_manifest_file(manifest_path);
   set.name = manifest_path.stem().string();
   const nlohmann::json& manifest = set.manifest;
   if (!manifest.contains("files") || !manifest["files"].is_object()) {

@@ -8,11 +8,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <memory>
 #include <mutex>
 #include <optional>
-#include <sstream>
 #include <system_error>
 #include <vector>
 
@@ -24,6 +22,7 @@
 #include "texgen/core/texture_set.hpp"
 #include "texgen/core/texture_set_stream.hpp"
 #include "texgen/core/tile_domain.hpp"
+#include "texture_set_manifest.hpp"
 
 namespace texgen::core {
 
@@ -31,7 +30,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::array<const char*, 4> kMaps = {"basecolor", "height", "normal", "displacement"};
+/// How each map file of a tile is stored: checked against the writer's formats.
+struct MapFormat {
+  const char* map;
+  int channels;
+  OIIO::TypeDesc type;
+};
+constexpr std::array<MapFormat, 4> kFormats = {{{"basecolor", 3, OIIO::TypeDesc::UINT8},
+                                                {"height", 1, OIIO::TypeDesc::UINT16},
+                                                {"normal", 3, OIIO::TypeDesc::UINT8},
+                                                {"displacement", 1, OIIO::TypeDesc::FLOAT}}};
 
 /// Keys that differ from tile to tile of one image.
 constexpr std::array<const char*, 5> kPerTileKeys = {"region", "command_line", "timings_ms",
@@ -75,13 +83,7 @@ std::optional<Tile> read_tile(const fs::path& folder) {
   Tile tile;
   tile.folder = folder;
   tile.manifest_path = manifests.front();
-  std::ifstream file(tile.manifest_path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  tile.manifest = nlohmann::json::parse(text.str(), nullptr, false);
-  if (tile.manifest.is_discarded() || !tile.manifest.is_object()) {
-    throw Error(tile.manifest_path.string(), "is not a JSON object (a texture set manifest)");
-  }
+  tile.manifest = detail::read_manifest_file(tile.manifest_path);
   const nlohmann::json& region = tile.manifest.is_object() && tile.manifest.contains("region")
                                      ? tile.manifest["region"]
                                      : nlohmann::json();
@@ -90,11 +92,11 @@ std::optional<Tile> read_tile(const fs::path& folder) {
                  whole_number(region, "width", tile.manifest_path),
                  whole_number(region, "height", tile.manifest_path)};
   whole_number(tile.manifest, "size", tile.manifest_path);
-  for (const char* map : kMaps) {
-    if (!tile.manifest.contains("files") || !tile.manifest["files"].contains(map) ||
-        !tile.manifest["files"][map].is_string()) {
+  for (const MapFormat& format : kFormats) {
+    if (!tile.manifest.contains("files") || !tile.manifest["files"].contains(format.map) ||
+        !tile.manifest["files"][format.map].is_string()) {
       throw Error(tile.manifest_path.string(),
-                  std::string("names no ") + map + " file under \"files\"");
+                  std::string("names no ") + format.map + " file under \"files\"");
     }
   }
   return tile;
@@ -202,17 +204,6 @@ void check_coverage(const std::vector<Tile>& tiles, int size) {
                                std::to_string(full) + " pixels" + where +
                                " (a tile is missing or was not written)");
 }
-
-/// How each map file of a tile is stored: checked against the writer's formats.
-struct MapFormat {
-  const char* map;
-  int channels;
-  OIIO::TypeDesc type;
-};
-constexpr std::array<MapFormat, 4> kFormats = {{{"basecolor", 3, OIIO::TypeDesc::UINT8},
-                                                {"height", 1, OIIO::TypeDesc::UINT16},
-                                                {"normal", 3, OIIO::TypeDesc::UINT8},
-                                                {"displacement", 1, OIIO::TypeDesc::FLOAT}}};
 
 fs::path map_path(const Tile& tile, const char* map) {
   return tile.folder / tile.manifest["files"][map].get<std::string>();

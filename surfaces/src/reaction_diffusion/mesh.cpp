@@ -197,11 +197,19 @@ std::vector<Eigen::Vector3d> pattern_positions(const TriMesh& simulation,
   return positions;
 }
 
+namespace {
+
+/// The simulation mesh's edge in object units: λ / edges_per_wavelength, in pattern units
+/// scaled by `pattern_per_object`. What grow_on_mesh remeshes to and the plan estimates.
+double simulation_target_edge(const System& system, double pattern_per_object) {
+  return resolution_wavelength(system) / system.edges_per_wavelength / pattern_per_object;
+}
+
+}  // namespace
+
 double planned_simulation_vertices(const SurfaceMesh& mesh, const System& system) {
   const double pattern_per_object = system.domain * unit_object_frame(mesh).scale;
-  const double target_edge =
-      resolution_wavelength(system) / system.edges_per_wavelength / pattern_per_object;
-  return estimated_remesh_vertices(mesh.mesh, target_edge);
+  return estimated_remesh_vertices(mesh.mesh, simulation_target_edge(system, pattern_per_object));
 }
 
 MeshPattern grow_on_mesh(const SurfaceMesh& mesh, const System& system, int threads,
@@ -221,7 +229,7 @@ MeshPattern grow_on_mesh(const SurfaceMesh& mesh, const System& system, int thre
                           std::to_string(hexagonal_spot_area(wavelength)) +
                           "); raise domain or lower the wavelength");
   }
-  out.target_edge = wavelength / system.edges_per_wavelength / out.pattern_per_object;
+  out.target_edge = simulation_target_edge(system, out.pattern_per_object);
   RemeshResult remeshed = remesh_to_edge_length(mesh.mesh, out.target_edge);
   out.simulation = std::move(remeshed.mesh);
   out.remesh = remeshed.report;
