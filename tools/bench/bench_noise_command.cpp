@@ -3,6 +3,7 @@
 
 #include "bench_noise_command.hpp"
 
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <thread>
@@ -10,7 +11,9 @@
 #include "accuracy_chart.hpp"
 #include "noise_bench_report.hpp"
 #include "noise_throughput.hpp"
+#include "surface_points.hpp"
 #include "svg_plot.hpp"
+#include "texgen/core/error.hpp"
 #include "texgen/core/progress.hpp"
 #include "texgen/core/text_file.hpp"
 #include "texgen/procedural/noise.hpp"
@@ -26,6 +29,9 @@ struct BenchNoiseOptions {
   int repeats = 7;
   int passes = 4;
   int chart_size = 256;
+  std::size_t positions = 1000000;
+  std::string mesh = "../shared/data/meshes/stanford-bunny.obj";
+  bool mesh_given = false;
 };
 
 void run_bench_noise(const BenchNoiseOptions& options, const GlobalOptions& global) {
@@ -33,11 +39,18 @@ void run_bench_noise(const BenchNoiseOptions& options, const GlobalOptions& glob
   const bool with_chart = !options.chart_path.empty();
   if (with_chart) core::require_writable_destination(options.chart_path);
   if (!options.json_path.empty()) core::require_writable_destination(options.json_path);
-  // Progress units: one per timed round of the throughput workloads; with the chart, one
-  // for its reference and one per method.
+  // The default mesh is the shared data's bunny when run from the checkout; without it, the
+  // built-in torus. A mesh asked for by name must exist.
+  std::string surface_mesh = options.mesh;
+  if (!std::filesystem::exists(surface_mesh)) {
+    if (options.mesh_given) throw core::Error(options.mesh, "no such mesh; give --mesh FILE");
+    surface_mesh.clear();
+  }
+  // Progress units: one per timed round of the throughput workloads (twice: the grid, then
+  // the other positions); with the chart, one for its reference and one per method.
   const auto chart_steps = with_chart ? bench::chart_methods().size() + 1 : 0;
-  core::Progress progress("bench noise", static_cast<std::size_t>(options.repeats) + chart_steps,
-                          !global.quiet);
+  core::Progress progress(
+      "bench noise", 2 * static_cast<std::size_t>(options.repeats) + chart_steps, !global.quiet);
 
   NoiseBenchResult result;
   result.points = options.points;
@@ -50,6 +63,16 @@ void run_bench_noise(const BenchNoiseOptions& options, const GlobalOptions& glob
   const TextureGrid grid = make_texture_grid(options.points);
   result.throughput =
       measure_throughput(fbm4_spec(), grid, setup, [&progress] { progress.advance(1); });
+
+  result.positions_points = options.positions;
+  const TextureGrid odd_grid = make_texture_grid(options.positions);
+  const SurfacePoints surface = atlas_texel_points(surface_mesh, options.positions);
+  result.surface_source = surface.source;
+  result.surface_atlas_size = surface.atlas_size;
+  const auto sets = measure_point_sets(fbm4_spec(), {&odd_grid, &surface.points}, setup,
+                                       [&progress] { progress.advance(1); });
+  result.grid = sets[0];
+  result.surface = sets[1];
 
   if (with_chart) {
     result.chart_scene.size = options.chart_size;
@@ -71,7 +94,8 @@ void register_bench_noise(CLI::App& bench, const GlobalOptions& global) {
   auto options = std::make_shared<BenchNoiseOptions>();
   CLI::App* noise = bench.add_subcommand(
       "noise",
-      "Noise throughput (batch 1/2 threads, gradient cost, single point) against libnoise; "
+      "Noise throughput (batch 1/2 threads, gradient cost, single point; a 1000-wide grid and "
+      "a mesh surface's texel positions) against libnoise; "
       "with --chart, speed against accuracy of point sampling, supersampling, band-limiting");
   noise->add_option("--json", options->json_path, "Write every figure as JSON to this file");
   noise->add_option("--chart", options->chart_path,
@@ -88,6 +112,18 @@ void register_bench_noise(CLI::App& bench, const GlobalOptions& global) {
                    "round than the 2-thread arena's wake-up)")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
+  noise
+      ->add_option("--positions", options->positions,
+                   "Points of the other two throughput sets: a grid of this many points, "
+                   "ceil(sqrt(N)) wide (1000 x 1000 by default: blocks of a row straddle "
+                   "lattice cells), and as many texel positions of the --mesh surface's uv atlas")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 24))
+      ->capture_default_str();
+  noise
+      ->add_option("--mesh", options->mesh,
+                   "Mesh whose atlas texel positions are the surface set (default: the Stanford "
+                   "bunny of ../shared/data, run from the checkout; without it the built-in torus)")
+      ->each([options](const std::string&) { options->mesh_given = true; });
   noise->add_option("--chart-size", options->chart_size, "Chart image edge, pixels")
       ->check(CLI::Range(8, 4096))
       ->capture_default_str();

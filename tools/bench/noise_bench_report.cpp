@@ -1,5 +1,6 @@
 #include "noise_bench_report.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -46,6 +47,20 @@ nlohmann::json to_json(const NoiseBenchResult& r) {
       {"batch_passes", r.batch_passes},
       {"threads_available", r.threads_available},
   };
+  const auto add_point_set = [&json](const std::optional<PointSetThroughput>& set,
+                                     const std::string& suffix) {
+    if (!set) return;
+    json["fbm4_msps_1t_" + suffix] = set->batch_1t;
+    json["libnoise_msps_1t_" + suffix] = optional_number(set->libnoise_1t);
+    json["ratio_vs_libnoise_" + suffix] = optional_number(ratio(set->batch_1t, set->libnoise_1t));
+  };
+  add_point_set(r.grid, "grid1000");
+  add_point_set(r.surface, "surface");
+  if (r.grid || r.surface) json["positions_points"] = r.positions_points;
+  if (r.surface) {
+    json["surface_mesh"] = r.surface_source;
+    json["surface_atlas_size"] = r.surface_atlas_size;
+  }
   if (!r.chart.empty()) {
     nlohmann::json rows = nlohmann::json::array();
     for (const ChartRow& row : r.chart) {
@@ -80,6 +95,24 @@ std::string format_table(const NoiseBenchResult& r) {
   out += line("  batch vs libnoise", vs_libnoise, "x", "", false);
   out += line("  single point vs libnoise", single_vs, "x", ">= 1", single_vs && *single_vs >= 1.0);
 
+  const auto point_set_lines = [&out](const std::optional<PointSetThroughput>& set,
+                                      const std::string& what) {
+    if (!set) return;
+    const auto vs = ratio(set->batch_1t, set->libnoise_1t);
+    out += line(what + ", 1 thread", set->batch_1t, "Msamples/s", "", false);
+    out += line("  libnoise on the same points", set->libnoise_1t, "Msamples/s", "", false);
+    out += line("  batch vs libnoise", vs, "x", ">= 18", vs && *vs >= 18.0);
+  };
+  if (r.grid) {
+    const auto width =
+        static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(r.positions_points))));
+    point_set_lines(r.grid, "grid " + std::to_string(width) + " wide");
+  }
+  if (r.surface) {
+    out += "  surface points: " + std::to_string(r.positions_points) + " texel positions of a " +
+           std::to_string(r.surface_atlas_size) + "^2 atlas of " + r.surface_source + "\n";
+    point_set_lines(r.surface, "surface");
+  }
   if (!r.chart.empty()) {
     std::snprintf(head, sizeof head,
                   "\nspeed vs accuracy: %dx%d image, %d-octave fBm, 1 thread, RMS error vs "

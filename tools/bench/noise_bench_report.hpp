@@ -24,13 +24,24 @@ struct NoiseBenchResult {
   unsigned threads_available = 0;
   std::string simd_target;
   ThroughputResult throughput;
+  /// The same noise on positions the one-cell shortcut does not line up with: a grid of
+  /// `positions_points` points whose width is not a power of two (1000 x 1000 by default),
+  /// and as many atlas texel positions of a mesh surface (`surface_source`).
+  std::size_t positions_points = 0;
+  std::optional<PointSetThroughput> grid;
+  std::optional<PointSetThroughput> surface;
+  std::string surface_source;
+  int surface_atlas_size = 0;
   std::vector<ChartRow> chart;  ///< empty unless the chart was requested
   ChartScene chart_scene;       ///< what the chart rendered
 };
 
 /// JSON with keys fbm4_msps_1t, fbm4_msps_2t, libnoise_msps_1t, ratio_vs_libnoise,
 /// gradient_cost_ratio, single_point_msps_1t, single_point_vs_libnoise, simd_target,
-/// repeats, points, batch_passes, threads_available (libnoise figures null without libnoise), and
+/// repeats, points, batch_passes, threads_available, and, when measured, fbm4_msps_1t_grid1000,
+/// libnoise_msps_1t_grid1000, ratio_vs_libnoise_grid1000, fbm4_msps_1t_surface,
+/// libnoise_msps_1t_surface, ratio_vs_libnoise_surface, positions_points, surface_mesh,
+/// surface_atlas_size (libnoise figures null without libnoise), and
 /// "chart": [{method, spp, ms, rms_error}] plus "chart_size" when the chart ran.
 nlohmann::json to_json(const NoiseBenchResult& result);
 

@@ -139,4 +139,39 @@ ThroughputResult measure_throughput(const procedural::NoiseSpec& spec, const Tex
   return result;
 }
 
+std::vector<PointSetThroughput> measure_point_sets(const procedural::NoiseSpec& spec,
+                                                   const std::vector<const TextureGrid*>& sets,
+                                                   const ThroughputSetup& setup,
+                                                   const std::function<void()>& after_round) {
+  std::vector<Outputs> outputs;
+  outputs.reserve(sets.size());
+  std::vector<std::vector<float>> peers(sets.size());
+  std::vector<std::function<void()>> workloads;
+  std::vector<int> libnoise_index(sets.size(), -1);
+  for (std::size_t s = 0; s < sets.size(); ++s) {
+    outputs.emplace_back(sets[s]->size(), false);
+    workloads.push_back(
+        serial_batches(spec, *sets[s], setup.batch_size, setup.batch_passes, outputs.back()));
+    auto libnoise = libnoise_workload(spec, *sets[s], peers[s]);
+    if (libnoise) {
+      libnoise_index[s] = static_cast<int>(workloads.size());
+      workloads.push_back(std::move(libnoise));
+    }
+  }
+  const std::vector<double> seconds =
+      interleaved_median_seconds(setup.repeats, workloads, after_round);
+  std::vector<PointSetThroughput> results(sets.size());
+  std::size_t w = 0;
+  for (std::size_t s = 0; s < sets.size(); ++s) {
+    const std::size_t samples = sets[s]->size() * static_cast<std::size_t>(setup.batch_passes);
+    results[s].batch_1t = msps(samples, seconds[w]);
+    w = libnoise_index[s] >= 0 ? w + 2 : w + 1;
+    if (libnoise_index[s] >= 0) {
+      results[s].libnoise_1t =
+          msps(sets[s]->size(), seconds[static_cast<std::size_t>(libnoise_index[s])]);
+    }
+  }
+  return results;
+}
+
 }  // namespace texgen::bench

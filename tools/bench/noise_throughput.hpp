@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <vector>
 
 #include "texgen/procedural/noise.hpp"
 #include "texture_grid.hpp"
@@ -33,6 +34,12 @@ struct ThroughputResult {
   std::optional<double> libnoise_1t;  ///< empty when built without libnoise
 };
 
+/// Batch API (value, 1 thread) and libnoise on one set of points, medians in Msamples/s.
+struct PointSetThroughput {
+  double batch_1t = 0.0;
+  std::optional<double> libnoise_1t;  ///< empty when built without libnoise
+};
+
 /// The benchmark's noise: 3D improved gradient fBm, 4 octaves, first-octave frequency 8
 /// (cycles per unit), lacunarity 2, gain 0.5, seed 0.
 procedural::NoiseSpec fbm4_spec();
@@ -42,6 +49,13 @@ procedural::NoiseSpec fbm4_spec();
 ThroughputResult measure_throughput(const procedural::NoiseSpec& spec, const TextureGrid& grid,
                                     const ThroughputSetup& setup,
                                     const std::function<void()>& after_round);
+
+/// The batch API and libnoise on each of `sets` (by pointer, none null), all timed
+/// round-robin in one set of rounds; one result per set, in order.
+std::vector<PointSetThroughput> measure_point_sets(const procedural::NoiseSpec& spec,
+                                                   const std::vector<const TextureGrid*>& sets,
+                                                   const ThroughputSetup& setup,
+                                                   const std::function<void()>& after_round);
 
 /// The libnoise workload: GradientCoherentNoise3D (QUALITY_STD, as its Perlin module uses)
 /// summed over the spec's octaves by hand at every grid point, results into `out` (resized
