@@ -21,6 +21,7 @@
 #include "texgen/surfaces/io/import.hpp"
 #include "texgen/surfaces/mesh/generators.hpp"
 #include "texgen/surfaces/texturing/textured_mesh.hpp"
+#include "write_options.hpp"
 
 namespace texgen::cli {
 
@@ -40,6 +41,7 @@ struct MeshTextureRequest {
   double target_edge = 0.0;
   std::string format = "obj";
   std::string mtl = "blender";
+  core::TextureSetWriteOptions write;
   std::string output;
   std::string name;
 };
@@ -78,6 +80,7 @@ void run_mesh_texture(const MeshTextureRequest& request, const GlobalOptions& gl
   if (request.output.empty()) {
     throw core::Error("texgen mesh", "no output folder; give -o DIR");
   }
+  core::check_write_options(request.write);
   if (request.texture_scale < 0.0 || !std::isfinite(request.texture_scale)) {
     throw core::Error("--texture-scale " + std::to_string(request.texture_scale),
                       "must be > 0 texture units per object unit (0 = fit the mesh)");
@@ -129,7 +132,7 @@ void run_mesh_texture(const MeshTextureRequest& request, const GlobalOptions& gl
   manifest["timings_ms"]["setup"] = choice.setup_ms;
   if (choice.preset) manifest["preset"] = request.field.preset;
 
-  write_textured_mesh(textured, format, stem, mtl_flavour, request.output, global);
+  write_textured_mesh(textured, format, stem, mtl_flavour, request.write, request.output, global);
   output.keep();
   if (global.quiet) return;
   if (textured.atlas) {
@@ -195,6 +198,7 @@ void register_mesh_texture(CLI::App& mesh, const GlobalOptions& global) {
       ->type_name("FMT")
       ->capture_default_str();
   add_mtl_option(mesh, request->mtl);
+  add_write_options(mesh, request->write);
   mesh.callback([request, &mesh, &global] {
     if (mesh.get_subcommands().empty()) run_mesh_texture(*request, global);
   });

@@ -25,6 +25,7 @@
 #include "texgen/core/tile_domain.hpp"
 #include "texgen/surfaces/reaction_diffusion/grid.hpp"
 #include "texgen/surfaces/reaction_diffusion/memory.hpp"
+#include "write_options.hpp"
 
 namespace texgen::cli {
 namespace {
@@ -42,6 +43,7 @@ struct RdRequest {
   std::string mesh;
   std::string format = "obj";
   std::string mtl = "blender";
+  core::TextureSetWriteOptions write;
   std::string output;
   std::string name;
   bool list = false;
@@ -116,7 +118,7 @@ void run_grid(const RdRequest& request, const surfaces::rd::System& system,
   rd["wavelength_texels"] = grid.pattern.wavelength / system.domain * request.size;
   manifest["reaction_diffusion"] = rd;
   tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
-  arena.execute([&] { core::write_texture_set(set, request.output); });
+  arena.execute([&] { core::write_texture_set(set, request.output, request.write); });
   output.keep();
   if (global.quiet) return;
   const surfaces::rd::StepReport& last = grid.pattern.stages.back();
@@ -148,12 +150,13 @@ void run_rd(const RdRequest& request, const GlobalOptions& global) {
     return;
   }
   if (request.output.empty()) throw core::Error("texgen rd", "no output folder; give -o DIR");
+  core::check_write_options(request.write);
   const surfaces::rd::System system = resolve_system(request);
   if (request.mesh.empty()) {
     run_grid(request, system, global);
   } else {
-    run_rd_on_mesh(RdMeshRequest{request.mesh, request.format, request.mtl, request.size,
-                                 request.output, request.name},
+    run_rd_on_mesh(RdMeshRequest{request.mesh, request.format, request.mtl, request.write,
+                                 request.size, request.output, request.name},
                    system, global);
   }
 }
@@ -180,6 +183,7 @@ void register_rd(CLI::App& app, const GlobalOptions& global) {
       ->type_name("FORMAT")
       ->capture_default_str();
   add_mtl_option(*rd, request->mtl);
+  add_write_options(*rd, request->write);
   rd->add_option("--size", request->size, "Map edge in texels, 1..16384")
       ->type_name("N")
       ->check(CLI::Range(1, kMaxSize))

@@ -58,7 +58,7 @@ void run_rd_on_mesh(const RdMeshRequest& request, const surfaces::rd::System& sy
   nlohmann::json rd = grown.to_json();
   rd["system"] = system.name;
   manifest["reaction_diffusion"] = rd;
-  write_textured_mesh(textured, format, stem, mtl_flavour, request.output, global);
+  write_textured_mesh(textured, format, stem, mtl_flavour, request.write, request.output, global);
   output.keep();
   if (global.quiet) return;
   const surfaces::rd::StepReport& last = grown.pattern.stages.back();

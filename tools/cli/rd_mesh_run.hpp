@@ -6,6 +6,7 @@
 #include <string>
 
 #include "global_options.hpp"
+#include "texgen/core/texture_set.hpp"
 #include "texgen/surfaces/reaction_diffusion/system.hpp"
 
 namespace texgen::cli {
@@ -15,9 +16,10 @@ struct RdMeshRequest {
   std::string mesh;    ///< input mesh file
   std::string format;  ///< obj, gltf or ply
   std::string mtl;     ///< OBJ's MTL flavour: blender or spec (surfaces::MtlFlavour)
-  int size = 1024;     ///< atlas map edge, texels
-  std::string output;  ///< output folder
-  std::string name;    ///< file stem (default: the mesh's)
+  core::TextureSetWriteOptions write;  ///< how the set's files are compressed
+  int size = 1024;                     ///< atlas map edge, texels
+  std::string output;                  ///< output folder
+  std::string name;                    ///< file stem (default: the mesh's)
 };
 
 /// Grows `system` on the mesh, bakes it into the mesh's atlas and writes the textured mesh

@@ -14,12 +14,13 @@ void record_run(nlohmann::json& manifest, std::uint64_t seed, bool tileable,
 
 void write_textured_mesh(const surfaces::TexturedMesh& textured, surfaces::MeshFormat format,
                          const std::string& stem, surfaces::MtlFlavour flavour,
-                         const std::string& folder, const GlobalOptions& global,
+                         const core::TextureSetWriteOptions& write, const std::string& folder,
+                         const GlobalOptions& global,
                          const std::function<void(core::StagedFiles&)>& extra) {
   tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
   arena.execute([&] {
     core::StagedFiles staged(folder);
-    surfaces::stage_textured_mesh(textured, format, stem, staged, flavour);
+    surfaces::stage_textured_mesh(textured, format, stem, staged, flavour, write);
     if (extra) extra(staged);
     staged.commit();
   });

@@ -19,11 +19,13 @@ namespace texgen::cli {
 void record_run(nlohmann::json& manifest, std::uint64_t seed, bool tileable,
                 const GlobalOptions& global);
 
-/// Stages `textured` as `<stem>.<format>` with its set (and whatever `extra` stages beside
-/// it) into `folder` and commits all of it at once, on global.threads workers.
+/// Stages `textured` as `<stem>.<format>` with its set (compressed as `write` says, and
+/// whatever `extra` stages beside it) into `folder` and commits all of it at once, on
+/// global.threads workers.
 void write_textured_mesh(const surfaces::TexturedMesh& textured, surfaces::MeshFormat format,
                          const std::string& stem, surfaces::MtlFlavour flavour,
-                         const std::string& folder, const GlobalOptions& global,
+                         const core::TextureSetWriteOptions& write, const std::string& folder,
+                         const GlobalOptions& global,
                          const std::function<void(core::StagedFiles&)>& extra = {});
 
 }  // namespace texgen::cli

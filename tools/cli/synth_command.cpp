@@ -33,6 +33,7 @@
 #include "texgen/synthesis/quality/output_quality.hpp"
 #include "texgen/synthesis/quality/quality_report.hpp"
 #include "texgen/synthesis/transfer/synthesized_maps.hpp"
+#include "write_options.hpp"
 
 namespace texgen::cli {
 namespace {
@@ -51,6 +52,7 @@ struct SynthRequest {
   std::string mesh;
   std::string format = "obj";
   std::string mtl = "blender";
+  core::TextureSetWriteOptions write;
   double texel_size = 0.0;
   std::string direction = "axis";
   std::string axis = "0,1,0";
@@ -74,6 +76,7 @@ void run_synth(const SynthRequest& request, const GlobalOptions& global) {
     throw core::Error("texgen synth", "no exemplar given; name a sample image (PNG, JPEG, EXR)");
   }
   if (request.output.empty()) throw core::Error("texgen synth", "no output folder; give -o DIR");
+  core::check_write_options(request.write);
   const auto start = std::chrono::steady_clock::now();
   synthesis::ExemplarFiles files{request.exemplar, {}, {}};
   if (!request.height.empty()) files.height = request.height;
@@ -94,6 +97,7 @@ void run_synth(const SynthRequest& request, const GlobalOptions& global) {
     mesh.mesh = request.mesh;
     mesh.format = request.format;
     mesh.mtl = request.mtl;
+    mesh.write = request.write;
     mesh.size = request.size_given ? request.size : 1024;
     mesh.output = request.output;
     mesh.name = request.name;
@@ -163,7 +167,7 @@ void run_synth(const SynthRequest& request, const GlobalOptions& global) {
   manifest["synthesis"] = synth;
   arena.execute([&] {
     core::StagedFiles staged(request.output);
-    core::stage_texture_set(set, staged);
+    core::stage_texture_set(set, staged, request.write);
     const std::string report_file = name + "_quality.json";
     core::detail::write_text_file(quality.dump(2) + "\n", staged.stage(report_file),
                                   staged.final_path(report_file));
@@ -221,6 +225,7 @@ void register_synth(CLI::App& app, const GlobalOptions& global) {
       ->type_name("FMT")
       ->capture_default_str();
   add_mtl_option(*synth, request->mtl);
+  add_write_options(*synth, request->write);
   synth
       ->add_option("--texel-size", request->texel_size,
                    "With --mesh: object units per exemplar texel (default: the exemplar's width "

@@ -93,7 +93,7 @@ void run_synth_on_mesh(const SynthMeshRequest& request, const synthesis::Exempla
   synth["surface"] = report;
   manifest["synthesis"] = synth;
   write_textured_mesh(
-      textured, format, stem, mtl_flavour, request.output, global, [&](core::StagedFiles& staged) {
+      textured, format, stem, mtl_flavour, request.write, request.output, global, [&](core::StagedFiles& staged) {
         const std::string report_file = stem + "_quality.json";
         core::detail::write_text_file(quality.dump(2) + "\n", staged.stage(report_file),
                                       staged.final_path(report_file));

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "global_options.hpp"
+#include "texgen/core/texture_set.hpp"
 #include "texgen/synthesis/exemplar/exemplar.hpp"
 #include "texgen/synthesis/plane/settings.hpp"
 #include "texgen/synthesis/surface/synthesize_surface.hpp"
@@ -17,10 +18,11 @@ struct SynthMeshRequest {
   std::string mesh;             ///< input mesh file
   std::string format;           ///< obj, gltf or ply
   std::string mtl = "blender";  ///< OBJ's MTL flavour: blender or spec (surfaces::MtlFlavour)
-  int size = 1024;              ///< atlas map edge, texels
-  std::string output;           ///< output folder
-  std::string name;             ///< file stem (default: the mesh's)
-  nlohmann::json files;         ///< exemplar file names, for the manifest
+  core::TextureSetWriteOptions write;  ///< how the set's files are compressed
+  int size = 1024;                     ///< atlas map edge, texels
+  std::string output;                  ///< output folder
+  std::string name;                    ///< file stem (default: the mesh's)
+  nlohmann::json files;                ///< exemplar file names, for the manifest
 };
 
 /// Synthesises `exemplar` over the mesh with `options` (neighbourhood, levels, iterations,

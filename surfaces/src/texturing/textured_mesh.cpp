@@ -163,9 +163,10 @@ TexturedMesh texture_mesh(SurfaceMesh mesh, const core::Field& field,
 }
 
 void stage_textured_mesh(const TexturedMesh& textured, MeshFormat format, const std::string& stem,
-                         core::StagedFiles& staged, MtlFlavour mtl_flavour) {
+                         core::StagedFiles& staged, MtlFlavour mtl_flavour,
+                         const core::TextureSetWriteOptions& write) {
   const core::TextureSet& set = textured.bake.set;
-  core::stage_texture_set(set, staged);
+  core::stage_texture_set(set, staged, write);
   MaterialFiles material = material_for_texture_set(set.name, set.height_amplitude);
   material.name = set.name;
   switch (format) {

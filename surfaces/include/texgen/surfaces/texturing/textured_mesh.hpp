@@ -69,9 +69,11 @@ TexturedMesh texture_mesh(SurfaceMesh mesh, const core::Field& field,
 
 /// Stages the texture set and `<stem>.<format>` (plus .mtl or .bin) into `staged`; an OBJ's
 /// MTL names the maps by `mtl_flavour` (io/export.hpp). PLY gets per-vertex colours: the
-/// basecolor map sampled at each vertex's first uv.
+/// basecolor map sampled at each vertex's first uv. The set's files are compressed as
+/// `write` says (core::stage_texture_set).
 void stage_textured_mesh(const TexturedMesh& textured, MeshFormat format, const std::string& stem,
-                         core::StagedFiles& staged, MtlFlavour mtl_flavour = MtlFlavour::blender);
+                         core::StagedFiles& staged, MtlFlavour mtl_flavour = MtlFlavour::blender,
+                         const core::TextureSetWriteOptions& write = {});
 
 /// Records in a set's `manifest` the mesh file stage_textured_mesh() writes with the same
 /// arguments: "mesh_file" = `<stem><extension>` and, for OBJ, "mtl_flavour" =
