@@ -123,13 +123,16 @@ TEST(CliTiles, EmittedJobsRunByBatchStitchToTheWholeImageByteForByte) {
   // 301 px in 4x4 tiles: uneven edges (76, 76, 76, 73).
   const std::string image = "solid granite --size 301 --seed 5 --set octaves=5";
   ASSERT_EQ(sandbox.run("-q " + image + " -o whole").exit_code, 0);
-  const testing::RunResult emitted =
-      sandbox.run(image + " --tiles 4 --emit-jobs jobs.jsonl -o tiled");
+  const testing::RunResult emitted = sandbox.run("--threads 1 --max-memory 4G " + image +
+                                                 " --tiles 4 --emit-jobs jobs.jsonl -o tiled");
   ASSERT_EQ(emitted.exit_code, 0) << emitted.err;
   EXPECT_FALSE(std::filesystem::exists(sandbox.work() / "tiled")) << "emitting renders nothing";
   const std::string jobs = read_text(sandbox.work() / "jobs.jsonl");
   EXPECT_EQ(std::count(jobs.begin(), jobs.end(), '\n'), 16);
   EXPECT_NE(jobs.find("\"--region\",\"228,228,73,73\""), std::string::npos) << jobs;
+  // The global flags (and their values) before the subcommand are the emitting run's own.
+  EXPECT_EQ(jobs.find("--threads"), std::string::npos) << jobs;
+  EXPECT_EQ(jobs.find("4G"), std::string::npos) << jobs;
   const testing::RunResult batch = sandbox.run("-q batch jobs.jsonl");
   ASSERT_EQ(batch.exit_code, 0) << batch.err;
   const testing::RunResult stitch = sandbox.run("-q stitch tiled/tiles -o tiled");

@@ -98,6 +98,20 @@ std::vector<std::string> subcommand_names() {
   return names;
 }
 
+std::vector<GlobalFlag> global_flags() {
+  GlobalOptions global;
+  const std::unique_ptr<CLI::App> app = make_application(global);
+  std::vector<GlobalFlag> flags;
+  for (const CLI::Option* option : app->get_options()) {
+    const bool takes_value = option->get_expected_min() > 0;  // flags expect no value
+    for (const std::string& name : option->get_snames()) flags.push_back({"-" + name, takes_value});
+    for (const std::string& name : option->get_lnames()) {
+      flags.push_back({"--" + name, takes_value});
+    }
+  }
+  return flags;
+}
+
 CommandOutcome run_command_line(const std::vector<std::string>& arguments,
                                 const GlobalOptions& defaults) {
   GlobalOptions global = defaults;

@@ -25,6 +25,16 @@ struct CommandOutcome {
 CommandOutcome run_command_line(const std::vector<std::string>& arguments,
                                 const GlobalOptions& defaults);
 
+/// A flag of the top level, given before the subcommand ("-q", "--threads", ...).
+struct GlobalFlag {
+  std::string name;  ///< as typed: "-q", "--quiet", "--threads"
+  bool takes_value = false;
+};
+
+/// Every top-level flag of the application as make_application registers it (each name
+/// apart), so code that rewrites command lines needs no list of its own.
+std::vector<GlobalFlag> global_flags();
+
 /// The subcommands a command line may start with ("solid", "mesh", ...).
 std::vector<std::string> subcommand_names();
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include <tbb/task_arena.h>
 #include <CLI/CLI.hpp>
 
 namespace texgen::cli {
@@ -17,6 +18,9 @@ struct GlobalOptions {
   std::string max_memory_text;
   /// The program's arguments as given (argv), recorded in manifests.
   std::vector<std::string> command_line;
+
+  /// The concurrency of a tbb::task_arena for `threads`: tbb::task_arena::automatic for 0.
+  int arena_threads() const { return threads == 0 ? tbb::task_arena::automatic : threads; }
 };
 
 /// Each subcommand file defines one of these; main.cpp calls them all. A subcommand's

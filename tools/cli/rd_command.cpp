@@ -117,7 +117,7 @@ void run_grid(const RdRequest& request, const surfaces::rd::System& system,
   rd["edges_per_wavelength"] = grid.pattern.wavelength / grid.spacing;
   rd["wavelength_texels"] = grid.pattern.wavelength / system.domain * request.size;
   manifest["reaction_diffusion"] = rd;
-  tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
+  tbb::task_arena arena(global.arena_threads());
   arena.execute([&] { core::write_texture_set(set, request.output, request.write); });
   output.keep();
   if (global.quiet) return;

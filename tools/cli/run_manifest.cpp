@@ -17,7 +17,7 @@ void write_textured_mesh(const surfaces::TexturedMesh& textured, surfaces::MeshF
                          const core::TextureSetWriteOptions& write, const std::string& folder,
                          const GlobalOptions& global,
                          const std::function<void(core::StagedFiles&)>& extra) {
-  tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
+  tbb::task_arena arena(global.arena_threads());
   arena.execute([&] {
     core::StagedFiles staged(folder);
     surfaces::stage_textured_mesh(textured, format, stem, staged, flavour, write);

@@ -23,7 +23,7 @@ void run_stitch(const StitchRequest& request, const GlobalOptions& global) {
   if (request.output.empty()) {
     throw core::Error("texgen stitch", "no output folder; give -o DIR");
   }
-  tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
+  tbb::task_arena arena(global.arena_threads());
   core::StitchedSet stitched;
   arena.execute([&] {
     stitched = core::stitch_texture_set(request.tiles, request.output,

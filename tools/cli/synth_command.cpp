@@ -119,7 +119,7 @@ void run_synth(const SynthRequest& request, const GlobalOptions& global) {
       [&](int size) { return synthesis::plane_run_peak_bytes(size, exemplar_texels); });
   OutputFolder output(request.output);
 
-  tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
+  tbb::task_arena arena(global.arena_threads());
   synthesis::PlaneSynthesis synthesis;
   {
     core::Progress progress(

@@ -44,7 +44,7 @@ void run_synth_on_mesh(const SynthMeshRequest& request, const synthesis::Exempla
   // Repair first, so the texture grows on the surface that is baked.
   surfaces::repair(mesh, bake_options.repair);
 
-  tbb::task_arena arena(global.threads == 0 ? tbb::task_arena::automatic : global.threads);
+  tbb::task_arena arena(global.arena_threads());
   synthesis::SurfaceSynthesis synthesis;
   {
     core::Progress progress(
@@ -92,12 +92,13 @@ void run_synth_on_mesh(const SynthMeshRequest& request, const synthesis::Exempla
   synth["normal_source"] = exemplar.has_normal() ? "normal map" : "height";
   synth["surface"] = report;
   manifest["synthesis"] = synth;
-  write_textured_mesh(
-      textured, format, stem, mtl_flavour, request.write, request.output, global, [&](core::StagedFiles& staged) {
-        const std::string report_file = stem + "_quality.json";
-        core::detail::write_text_file(quality.dump(2) + "\n", staged.stage(report_file),
-                                      staged.final_path(report_file));
-      });
+  write_textured_mesh(textured, format, stem, mtl_flavour, request.write, request.output, global,
+                      [&](core::StagedFiles& staged) {
+                        const std::string report_file = stem + "_quality.json";
+                        core::detail::write_text_file(quality.dump(2) + "\n",
+                                                      staged.stage(report_file),
+                                                      staged.final_path(report_file));
+                      });
   output.keep();
   if (global.quiet) return;
   const synthesis::SurfaceLevelReport& finest = report.levels.front();

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "command_line.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/core/text_file.hpp"
 #include "texgen/core/tile_plan.hpp"
@@ -19,9 +20,6 @@ namespace {
 /// Options that take a value and are rewritten per tile (or mean nothing inside a job).
 constexpr std::array<const char*, 5> kDroppedOptions = {"--tiles", "--emit-jobs", "--region",
                                                         "--output", "-o"};
-/// Global flags that may precede the subcommand, with whether they take a value.
-constexpr std::array<std::pair<const char*, bool>, 4> kGlobalFlags = {
-    {{"-q", false}, {"--quiet", false}, {"--threads", true}, {"--max-memory", true}}};
 
 bool dropped_with_value(const std::string& argument) {
   return std::any_of(kDroppedOptions.begin(), kDroppedOptions.end(),
@@ -40,12 +38,13 @@ bool dropped_inline(const std::string& argument) {
 
 std::vector<std::string> tile_job_arguments(const std::vector<std::string>& command_line,
                                             const std::string& subcommand) {
+  const std::vector<GlobalFlag> global = global_flags();
   std::size_t i = 1;
   while (i < command_line.size() && command_line[i] != subcommand) {
     const std::string& argument = command_line[i];
-    const auto flag = std::find_if(kGlobalFlags.begin(), kGlobalFlags.end(),
-                                   [&](const auto& f) { return argument == f.first; });
-    i += flag != kGlobalFlags.end() && flag->second ? 2 : 1;
+    const auto flag = std::find_if(global.begin(), global.end(),
+                                   [&](const GlobalFlag& f) { return argument == f.name; });
+    i += flag != global.end() && flag->takes_value ? 2 : 1;
   }
   if (i >= command_line.size()) {
     throw core::Error("--emit-jobs", "cannot find `" + subcommand + "` in the command line");
