@@ -28,9 +28,10 @@ namespace texgen::surfaces {
 enum class MeshFormat { obj, gltf, ply };
 
 /// Conservative peak bytes of texture_mesh() + stage_textured_mesh() for a `map_size`^2 map
-/// and a mesh of `triangles` faces (with `displace`, the refinement's triangle cap instead),
-/// program included: the texture set and bake buffers per texel, mesh, atlas and exported
-/// text per triangle. docs/reliability.md compares it with measured peaks.
+/// and a mesh of `triangles` faces (with `displace`, refined up to `max_triangles`), program
+/// included: the texture set and bake buffers per texel, the input mesh and atlas per input
+/// triangle, the output mesh and its exported text per output triangle (the cap when
+/// displaced). docs/reliability.md compares it with measured peaks.
 long double textured_mesh_peak_bytes(int map_size, std::size_t triangles, bool displace,
                                      std::size_t max_triangles);
 
