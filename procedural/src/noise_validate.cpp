@@ -58,7 +58,8 @@ void validate_basis(const BasisParams& basis) {
     }
   }
   if (basis.kind == Basis::cellular) {
-    require_range("basis.jitter", basis.jitter, 0.0, 1.0, "must be in 0..1 cells");
+    require_range("basis.jitter", static_cast<double>(basis.jitter), 0.0, 1.0,
+                  "must be in 0..1 cells");
   }
 }
 
