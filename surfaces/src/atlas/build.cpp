@@ -18,6 +18,7 @@
 #include "atlas/layout.hpp"
 #include "atlas/merge.hpp"
 #include "atlas/packing.hpp"
+#include "atlas/straighten.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/surfaces/atlas/uv_atlas.hpp"
 

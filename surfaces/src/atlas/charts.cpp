@@ -6,8 +6,11 @@
 #include <limits>
 #include <numbers>
 #include <queue>
+#include <utility>
 
 #include <glm/geometric.hpp>
+
+#include "atlas/local_index.hpp"
 
 namespace texgen::surfaces::detail {
 
@@ -142,13 +145,6 @@ class ChartGrower {
   CandidateQueue queue_;
 };
 
-// Local index of every face of `faces` (others -1) in a table-sized vector.
-std::vector<std::int32_t> local_indices(const AtlasFaces& table, const ChartFaces& faces) {
-  std::vector<std::int32_t> local(table.faces.size(), -1);
-  for (std::size_t i = 0; i < faces.size(); ++i) local[faces[i]] = static_cast<std::int32_t>(i);
-  return local;
-}
-
 // Index (into `faces`) of the face whose centroid is farthest from `from`; first on ties.
 std::size_t farthest_face(const AtlasFaces& table, const ChartFaces& faces,
                           const glm::dvec3& from) {
@@ -171,65 +167,8 @@ std::vector<ChartFaces> grow_charts(const AtlasFaces& table, double max_normal_d
   return ChartGrower(table, max_normal_deviation_rad).run();
 }
 
-void straighten_boundaries(const AtlasFaces& table, std::vector<ChartFaces>& charts) {
-  constexpr int kPasses = 3;
-  std::vector<std::int32_t> chart_of(table.faces.size(), -1);
-  for (std::size_t c = 0; c < charts.size(); ++c) {
-    for (const std::uint32_t f : charts[c]) chart_of[f] = static_cast<std::int32_t>(c);
-  }
-  bool moved = true;
-  for (int pass = 0; pass < kPasses && moved; ++pass) {
-    moved = false;
-    for (std::uint32_t f = 0; f < table.faces.size(); ++f) {
-      const std::int32_t a = chart_of[f];
-      if (a < 0) continue;
-      const AtlasFace& face = table.faces[f];
-      std::array<std::int32_t, 3> owner{};
-      int own = 0;
-      for (std::size_t k = 0; k < 3; ++k) {
-        const std::int32_t g = face.neighbour[k];
-        owner[k] = g == kNoFace ? -1 : chart_of[static_cast<std::uint32_t>(g)];
-        own += owner[k] == a ? 1 : 0;
-      }
-      if (own > 1) continue;
-      // The other chart holding the longest part of the face's edges, and the seam the face
-      // has now (edges to other charts) against the one it would have in that chart.
-      std::int32_t best = -1;
-      double best_length = 0.0;
-      for (std::size_t k = 0; k < 3; ++k) {
-        const std::int32_t b = owner[k];
-        if (b < 0 || b == a) continue;
-        double length = 0.0;
-        for (std::size_t j = 0; j < 3; ++j) length += owner[j] == b ? face.edge_length[j] : 0.0;
-        if (length > best_length) {
-          best_length = length;
-          best = b;
-        }
-      }
-      if (best < 0) continue;
-      double seam_now = 0.0, seam_moved = 0.0;
-      for (std::size_t k = 0; k < 3; ++k) {
-        if (owner[k] < 0) continue;  // mesh border, no seam either way
-        seam_now += owner[k] != a ? face.edge_length[k] : 0.0;
-        seam_moved += owner[k] != best ? face.edge_length[k] : 0.0;
-      }
-      if (!(seam_moved < 0.999 * seam_now)) continue;
-      chart_of[f] = best;
-      moved = true;
-    }
-  }
-  std::vector<ChartFaces> out(charts.size());
-  for (std::uint32_t f = 0; f < table.faces.size(); ++f) {
-    if (chart_of[f] >= 0) out[static_cast<std::size_t>(chart_of[f])].push_back(f);
-  }
-  charts.clear();
-  for (ChartFaces& c : out) {
-    if (!c.empty()) charts.push_back(std::move(c));
-  }
-}
-
 std::vector<ChartFaces> connected_parts(const AtlasFaces& table, const ChartFaces& faces) {
-  const std::vector<std::int32_t> local = local_indices(table, faces);
+  const LocalIndex local(table, faces);
   ChartFaces sorted = faces;
   std::sort(sorted.begin(), sorted.end());
   std::vector<bool> seen(faces.size(), false);
@@ -258,9 +197,12 @@ std::vector<ChartFaces> connected_parts(const AtlasFaces& table, const ChartFace
   return parts;
 }
 
-std::vector<ChartFaces> split_chart(const AtlasFaces& table, const ChartFaces& chart) {
-  if (chart.size() < 2) return {chart};
-  const std::vector<std::int32_t> local = local_indices(table, chart);
+namespace {
+
+// Labels (0 or 1, -1 when unreached) of the chart's faces: the nearer of two far-apart seed
+// faces, along the surface.
+std::vector<int> nearer_seed(const AtlasFaces& table, const ChartFaces& chart) {
+  const LocalIndex local(table, chart);
   const std::size_t a = farthest_face(table, chart, table.faces[chart[0]].centroid);
   const std::size_t b = farthest_face(table, chart, table.faces[chart[a]].centroid);
   // Two-source Dijkstra over face adjacency, distances between centroids.
@@ -294,6 +236,14 @@ std::vector<ChartFaces> split_chart(const AtlasFaces& table, const ChartFaces& c
       }
     }
   }
+  return label;
+}
+
+}  // namespace
+
+std::vector<ChartFaces> split_chart(const AtlasFaces& table, const ChartFaces& chart) {
+  if (chart.size() < 2) return {chart};
+  const std::vector<int> label = nearer_seed(table, chart);
   std::array<ChartFaces, 2> halves;
   for (std::size_t i = 0; i < chart.size(); ++i) {
     // Unreached faces (not connected to either seed) go with the first half and are

@@ -19,12 +19,6 @@ using ChartFaces = std::vector<std::uint32_t>;
 /// previous chart refused, so charts tile the surface front by front. Deterministic.
 std::vector<ChartFaces> grow_charts(const AtlasFaces& table, double max_normal_deviation_rad);
 
-/// Straightens the boundaries between charts: a face that shares a longer stretch of edge
-/// with one other chart than with its own (a tooth sticking into it) moves over, when that
-/// shortens the seams. Keeps every chart edge-connected (a face moves only when at most one
-/// of its neighbours is in its own chart); charts left empty are dropped. Deterministic.
-void straighten_boundaries(const AtlasFaces& table, std::vector<ChartFaces>& charts);
-
 /// Splits a chart of >= 2 faces into edge-connected parts (two, or more when the halves are
 /// not connected): faces go to the nearer (along the surface) of two far-apart seed faces.
 std::vector<ChartFaces> split_chart(const AtlasFaces& table, const ChartFaces& chart);

@@ -6,7 +6,9 @@
 
 #include "atlas/charts.hpp"
 #include "atlas/flatten.hpp"
+#include "atlas/local_index.hpp"
 #include "atlas/orient.hpp"
+#include "atlas/straighten.hpp"
 
 namespace texgen::surfaces::detail {
 
@@ -19,18 +21,48 @@ namespace {
 // the median packing from 0.671 to 0.736 and the median seam length from 10.2 to 13.4 (the
 // knot: 22 -> 127 charts, its arcs cut into straighter pieces). Splitting big charts with 5 %
 // growth too: more seams (median 15.3), no better packing.
+// Straightening the cut between the parts (its teeth made the parts' boxes larger, so fewer
+// splits paid) and splitting charts down to 0.3 % of the mesh's area instead of 0.5 % (more
+// small charts, which fill the gaps between the big ones) take the median packing from 0.738
+// to 0.768 (knot 0.682 -> 0.719; elephant-with-holes, its charts full of the mesh's holes,
+// 0.654 -> 0.690) and the median seam length from 13.4 to 14.7. Splitting down to 0.15 %
+// brings elephant-with-holes to 0.719 (every shared mesh >= 0.7, seams 15.7) but packs the
+// gaps so full that the MIP level 2 seam error of the bake (seam_agreement_test.cpp) reaches
+// 2.85-3.0 times the interior's on blobby, cow and elephant (limit 2.75); 0.2 %: 2.73.
 constexpr double kMaxFill = 0.8;          // charts filling more of their least box are kept
 constexpr double kMaxBoxGrowth = 1.05;    // their parts' boxes may be this much larger in all
 constexpr double kBigShare = 0.03;        // charts holding more of the mesh's area are split
 constexpr double kMaxBigBoxGrowth = 1.0;  // when their parts' boxes are no larger in all
-constexpr double kMinShare = 0.005;       // charts holding less of the mesh's area are kept
+constexpr double kMinShare = 0.003;       // charts holding less of the mesh's area are kept
 constexpr std::size_t kMinFaces = 8;
 constexpr int kRounds = 6;
+// Flattened anew, the parts' boxes came out at 0.95-1.19 times those of the chart's own layout
+// of them (median 1.0; bunny, 2048^2): splits whose parts already take more than this times
+// the allowed box area in that layout are refused without flattening them.
+constexpr double kPredictionSlack = 1.08;
 
 double chart_area(const AtlasFaces& table, const ChartLayout& chart) {
   double area = 0.0;
   for (const std::uint32_t f : chart.faces) area += table.faces[f].area;
   return area;
+}
+
+// The least-area boxes of the parts `cut` of `chart` as the chart lays them out, summed.
+double parts_box_area(const AtlasFaces& table, const ChartLayout& chart,
+                      const std::vector<ChartFaces>& cut) {
+  const LocalIndex index(table, chart.faces);
+  double boxes = 0.0;
+  std::vector<glm::dvec2> uv;
+  for (const ChartFaces& part : cut) {
+    uv.clear();
+    for (const std::uint32_t f : part) {
+      for (const std::uint32_t v : chart.corners[static_cast<std::size_t>(index[f])]) {
+        uv.push_back(chart.uv[v]);
+      }
+    }
+    boxes += minimal_box_area(uv);
+  }
+  return boxes;
 }
 
 // The parts of a chart worth splitting (empty: keep the chart as it is).
@@ -44,13 +76,18 @@ std::vector<ChartLayout> try_split(const AtlasFaces& table, const ChartLayout& c
   if (!big && (area < kMinShare * total_area || !(box > 0.0) || area / box > kMaxFill)) return {};
   std::vector<ChartLayout> parts;
   double boxes = 0.0;
-  for (ChartFaces& faces : split_chart(table, chart.faces)) {
+  std::vector<ChartFaces> cut = split_chart(table, chart.faces);
+  straighten_parts(table, cut);
+  // Most splits that would not pay are seen from the chart's own layout, before flattening.
+  const double limit = (big ? kMaxBigBoxGrowth : kMaxBoxGrowth) * box;
+  if (!(parts_box_area(table, chart, cut) < kPredictionSlack * limit)) return {};
+  for (ChartFaces& faces : cut) {
     ChartLayout part = make_chart_layout(table, faces);
     if (!flatten_chart(table, part, max_stretch)) return {};
     boxes += minimal_box_area(part.uv);
     parts.push_back(std::move(part));
   }
-  if (parts.size() < 2 || !(boxes < (big ? kMaxBigBoxGrowth : kMaxBoxGrowth) * box)) return {};
+  if (parts.size() < 2 || !(boxes < limit)) return {};
   return parts;
 }
 

@@ -22,10 +22,12 @@ namespace {
 // Relative precision of the density search (bisection stops when hi / lo is below).
 constexpr double kDensityPrecision = 1.01;
 constexpr int kMaxAttempts = 64;
-// The real map is tried from kProbesAbove steps of kProbeStep above the estimate down, in
-// kFineSteps such steps at most, then faster. On the shared meshes and the bunny bench the
-// first fit came at 0.987-1.011 times the estimate (4 steps above: the first two never fit).
-constexpr int kProbesAbove = 2;
+// The real map is tried at the estimate, then in steps of kProbeStep up while the charts fit
+// (kFineSteps at most) or down until they do (kFineSteps such steps, then faster). On the
+// shared meshes and the bunny bench most first fits came at the estimate and the step above
+// failed: starting 2 steps above the estimate and going down (as before) cost two failed
+// attempts on the real map where going up costs one, and packed no better (1.0-1.024 times
+// lower: elephant-with-holes 0.673 where going up gives 0.690).
 constexpr double kProbeStep = 0.012;
 constexpr int kFineSteps = 8;
 // Maps at least this big are searched on a map of half the size first.
@@ -239,7 +241,7 @@ PackResult pack_charts(std::vector<ChartLayout>& charts, const PackOptions& opti
   }
   Attempt best;
   double low = 0.0;
-  double probe = estimate * (1.0 + kProbeStep * kProbesAbove);
+  double probe = estimate;
   for (int step = 0; result.attempts < kMaxAttempts; ++step) {
     Attempt attempt = try_density(charts, shapes, probe, options);
     ++result.attempts;
@@ -248,8 +250,18 @@ PackResult pack_charts(std::vector<ChartLayout>& charts, const PackOptions& opti
       best = std::move(attempt);
       break;
     }
-    // Fine steps around the estimate, then faster: the search always ends with a fit.
+    // Fine steps below the estimate, then faster: the search always ends with a fit.
     probe /= step < kFineSteps ? 1.0 + kProbeStep : 1.1;
+  }
+  // A fit at the estimate: up while the charts still fit.
+  for (int step = 0; low == estimate && step < kFineSteps && result.attempts < kMaxAttempts;
+       ++step) {
+    probe = low * (1.0 + kProbeStep);
+    Attempt attempt = try_density(charts, shapes, probe, options);
+    ++result.attempts;
+    if (!attempt.fits) break;
+    best = std::move(attempt);
+    low = probe;
   }
   if (!best.fits) throw too_many_charts(charts.size(), options);
   apply(charts, shapes, best, low, options.map_size);

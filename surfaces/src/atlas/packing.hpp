@@ -22,10 +22,11 @@ struct PackResult {
 /// one density with a bit-mask packer over their texel footprints, trying 8 orientations per
 /// chart (the minimal box and 45 degrees from it, each in 4 quarter turns); with
 /// options.texels_per_unit == 0 the density is the largest found that fits: bisection on a map
-/// of half the size (for maps >= 256 texels), then the real map from a few small steps above
-/// that estimate down, the first that fits kept (the greedy packer is not monotonic in the
-/// density). Rewrites the uvs into [0, 1]^2 (texel / map_size). Throws core::Error when the
-/// charts do not fit at the fixed density, or at any density.
+/// of half the size (for maps >= 256 texels), then the real map at that estimate and in small
+/// steps up while the charts fit, or down until they do (the greedy packer is not monotonic
+/// in the density, so the search stops at the first change). Rewrites the uvs into [0, 1]^2 (texel
+/// / map_size). Throws core::Error when the charts do not fit at the fixed density, or at any
+/// density.
 PackResult pack_charts(std::vector<ChartLayout>& charts, const PackOptions& options);
 
 }  // namespace texgen::surfaces::detail

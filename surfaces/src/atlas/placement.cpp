@@ -9,9 +9,9 @@ namespace texgen::surfaces::detail {
 
 namespace {
 
-TurnedFootprint make_turn(BitMask mask, int padding) {
+TurnedFootprint make_turn(BitMask mask, BitMask grown) {
   TurnedFootprint t;
-  t.grown = mask.dilated(padding);
+  t.grown = std::move(grown);
   const auto rows = static_cast<std::size_t>(mask.height());
   t.run.assign(rows, 0);
   t.first.assign(rows, mask.width());
@@ -134,11 +134,16 @@ int placement_cost(int y, int height) {
 }  // namespace
 
 void add_chart_turns(const Footprint& footprint, int padding, ChartTurns& turns) {
-  // The quarter turns of BitMask::turned(), from the mask and its transpose.
-  turns.push_back(make_turn(footprint.mask, padding));
-  turns.push_back(make_turn(footprint.columns.mirrored_columns(), padding));
-  turns.push_back(make_turn(footprint.mask.mirrored_columns().mirrored_rows(), padding));
-  turns.push_back(make_turn(footprint.columns.mirrored_rows(), padding));
+  // The quarter turns of BitMask::turned(), from the mask and its transpose; the padding grows
+  // the same way in every direction, so the grown masks turn with them.
+  const BitMask grown = footprint.mask.dilated(padding);
+  const BitMask grown_columns = grown.transposed();
+  turns.push_back(make_turn(footprint.mask, grown));
+  turns.push_back(
+      make_turn(footprint.columns.mirrored_columns(), grown_columns.mirrored_columns()));
+  turns.push_back(make_turn(footprint.mask.mirrored_columns().mirrored_rows(),
+                            grown.mirrored_columns().mirrored_rows()));
+  turns.push_back(make_turn(footprint.columns.mirrored_rows(), grown_columns.mirrored_rows()));
 }
 
 TexelPoint turn_texel(double x, double y, int turn, int width, int height) {
@@ -185,7 +190,9 @@ bool place_charts(const ChartTurnsOfRank& turns_of, const std::vector<std::size_
       for (int y = first_open; y + h <= map_size; ++y) {
         if (placement_cost(y, h) >= best_cost) break;  // cannot beat the best turn so far
         bool possible = clear_run[static_cast<std::size_t>(y + t.key_row)] >= key_length;
-        for (int r = 0; r < h && possible; ++r) {
+        // Rows spread out first: where the map is too narrow, it usually is over several rows.
+        for (std::size_t i = 1; i < t.test_order.size() && possible; ++i) {
+          const int r = t.test_order[i];
           possible =
               clear_run[static_cast<std::size_t>(y + r)] >= t.run[static_cast<std::size_t>(r)];
         }

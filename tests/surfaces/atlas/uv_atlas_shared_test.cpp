@@ -148,14 +148,13 @@ TEST(UvAtlasShared, MedianSeamLengthIsAtMost18) {
 }
 
 // Issue 13: packing >= 0.7 at 1024^2 with 2 texels of padding on every shared mesh, repaired
-// first as `texgen bench mesh` does. Two meshes do not reach it yet; their floors (the packing
-// measured when this test was written, less one density step) keep them from slipping back:
-// elephant-with-holes (0.654; its charts are full of the mesh's holes) and knot1 (0.681; 127
-// small jagged charts, whose padding and outline cost about a fifth of their area).
+// first as `texgen bench mesh` does. One mesh does not reach it yet; its floor (the packing
+// measured when this test was last changed, less one density step) keeps it from slipping
+// back: elephant-with-holes (0.690; its charts are full of the mesh's holes, and the smaller
+// charts that would fill the gaps, at 0.719, push the bake's MIP level 2 seam error past the
+// limit of seam_agreement_test.cpp).
 double packing_floor(const std::string& file) {
-  if (file == "elephant-with-holes.off") return 0.63;
-  if (file == "knot1.off") return 0.66;
-  return 0.7;
+  return file == "elephant-with-holes.off" ? 0.67 : kPackingTarget;
 }
 
 class SharedMeshPacking : public ::testing::TestWithParam<const char*> {};
