@@ -69,7 +69,9 @@ AtlasReport build_atlas(SurfaceMesh& surface, const AtlasOptions& options,
       detail::flatten_all(table, std::move(charts), options.max_stretch, splits, progress);
   std::size_t merges = 0;
   layouts = detail::merge_charts(table, std::move(layouts), options.max_stretch, merges);
-  layouts = detail::split_sprawling_charts(table, std::move(layouts), options.max_stretch, splits);
+  layouts = detail::split_sprawling_charts(
+      table, std::move(layouts), options.max_stretch,
+      {options.map_size, options.padding_texels, options.texels_per_unit}, splits);
 
   const detail::PackResult packed = detail::pack_charts(
       layouts, {options.map_size, options.padding_texels, options.texels_per_unit});

@@ -17,8 +17,18 @@ namespace texgen::surfaces::detail {
 /// little larger than the chart's (splits whose parts are far larger already in the chart's
 /// own layout are not flattened); parts are tried again, for a few rounds. Deterministic
 /// whatever the thread count; adds the kept splits to `splits`.
+///
+/// Charts too small for a split to pay are kept: under a share of the mesh's area, or
+/// narrower than a few paddings at the map's expected density (`map_size`, `padding_texels`,
+/// `texels_per_unit` as AtlasOptions has them; 0 = as dense as the map allows), where every
+/// part's own ring of padding costs more than the box it saves.
+struct SplitScale {
+  int map_size = 1024;
+  int padding_texels = 4;
+  double texels_per_unit = 0.0;
+};
 std::vector<ChartLayout> split_sprawling_charts(const AtlasFaces& table,
                                                 std::vector<ChartLayout> charts, double max_stretch,
-                                                std::size_t& splits);
+                                                const SplitScale& scale, std::size_t& splits);
 
 }  // namespace texgen::surfaces::detail

@@ -148,14 +148,7 @@ TEST(UvAtlasShared, MedianSeamLengthIsAtMost18) {
 }
 
 // Issue 13: packing >= 0.7 at 1024^2 with 2 texels of padding on every shared mesh, repaired
-// first as `texgen bench mesh` does. One mesh does not reach it yet; its floor (the packing
-// measured when this test was last changed, less one density step) keeps it from slipping
-// back: elephant-with-holes (0.690; its charts are full of the mesh's holes, and the smaller
-// charts that would fill the gaps, at 0.719, push the bake's MIP level 2 seam error past the
-// limit of seam_agreement_test.cpp).
-double packing_floor(const std::string& file) {
-  return file == "elephant-with-holes.off" ? 0.67 : kPackingTarget;
-}
+// first as `texgen bench mesh` does.
 
 class SharedMeshPacking : public ::testing::TestWithParam<const char*> {};
 
@@ -173,7 +166,7 @@ TEST_P(SharedMeshPacking, ReachesTheIssue13Target) {
             << ", seam length " << a.report.seam_length << "\n";
   expect_valid(a, options);
   EXPECT_LE(a.report.l2_stretch, kStretchTarget);
-  EXPECT_GE(a.report.packing_efficiency, packing_floor(GetParam()));
+  EXPECT_GE(a.report.packing_efficiency, kPackingTarget);
 }
 
 INSTANTIATE_TEST_SUITE_P(Issue13, SharedMeshPacking,

@@ -21,10 +21,11 @@ struct AtlasBakeOptions {
   int size = 2048;  ///< map edge in texels, 1..16384; default 2048
   /// Texels outside the charts, within this many texels of one (Chebyshev distance from the
   /// texel centre), that are still *evaluated*, at the nearest point of the nearest chart
-  /// triangle, so bilinear taps across a chart edge read real field values. 0..64; default 2
-  /// (enough for bilinear filtering of the full-size map). The rest of the gutter is filled
-  /// by push-pull.
-  int edge_dilation = 2;
+  /// triangle, so filtered taps across a chart edge read real field values. 0..64; default 4:
+  /// enough for bilinear filtering down to MIP level 2, whose 4x4-texel averages at a chart
+  /// edge reach 3-4 texels out (with 2, tightly packed atlases failed the MIP level 2 seam
+  /// test). The rest of the gutter is filled by push-pull.
+  int edge_dilation = 4;
   std::string name = "texture";  ///< texture set name (file prefix); default "texture"
 };
 
