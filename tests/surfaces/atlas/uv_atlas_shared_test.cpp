@@ -148,15 +148,7 @@ TEST(UvAtlasShared, MedianSeamLengthIsAtMost18) {
 }
 
 // Issue 13: packing >= 0.7 at 1024^2 with 2 texels of padding on every shared mesh, repaired
-// first as `texgen bench mesh` does. Two meshes do not reach it yet; their floors (the packing
-// measured when this test was written, less one density step) keep them from slipping back:
-// elephant-with-holes (0.654; its charts are full of the mesh's holes) and knot1 (0.681; 127
-// small jagged charts, whose padding and outline cost about a fifth of their area).
-double packing_floor(const std::string& file) {
-  if (file == "elephant-with-holes.off") return 0.63;
-  if (file == "knot1.off") return 0.66;
-  return 0.7;
-}
+// first as `texgen bench mesh` does.
 
 class SharedMeshPacking : public ::testing::TestWithParam<const char*> {};
 
@@ -174,7 +166,7 @@ TEST_P(SharedMeshPacking, ReachesTheIssue13Target) {
             << ", seam length " << a.report.seam_length << "\n";
   expect_valid(a, options);
   EXPECT_LE(a.report.l2_stretch, kStretchTarget);
-  EXPECT_GE(a.report.packing_efficiency, packing_floor(GetParam()));
+  EXPECT_GE(a.report.packing_efficiency, kPackingTarget);
 }
 
 INSTANTIATE_TEST_SUITE_P(Issue13, SharedMeshPacking,
