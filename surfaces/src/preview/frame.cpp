@@ -61,10 +61,11 @@ void check_surface(const PreviewScene& scene, const PreviewSurface& surface) {
   }
   if (surface.triplanar) {
     const TriplanarMapping& t = *surface.triplanar;
-    if (!(t.tiles_per_unit > 0.0) || !std::isfinite(t.tiles_per_unit) || !(t.sharpness >= 1.0) ||
-        !(t.sharpness <= 64.0)) {
-      throw core::Error("preview triplanar mapping",
-                        "tiles per unit must be finite and > 0 and sharpness in [1, 64]");
+    if (!(t.tiles_per_unit > 0.0) || !std::isfinite(t.tiles_per_unit) || !(t.aspect > 0.0) ||
+        !std::isfinite(t.aspect) || !(t.sharpness >= 1.0) || !(t.sharpness <= 64.0)) {
+      throw core::Error(
+          "preview triplanar mapping",
+          "tiles per unit and aspect must be finite and > 0 and sharpness in [1, 64]");
     }
   }
   if (!std::isfinite(surface.bump_scale)) {

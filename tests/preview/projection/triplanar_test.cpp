@@ -119,6 +119,25 @@ Steps albedo_steps(const PreviewFrame& frame, const Camera& camera, double sharp
   return steps;
 }
 
+TEST(Triplanar, ARegionCropKeepsTheWholeImagesTexelScale) {
+  const SurfaceMesh plane = preview_plane_mesh();
+  const nlohmann::json whole = {{"generator", "solid:marble"}, {"extent", 2.0}, {"size", 64}};
+  nlohmann::json crop = whole;
+  crop["region"] = {{"x", 16}, {"y", 8}, {"width", 32}, {"height", 16}};
+  const ObjectFrame frame = projection_frame(whole, plane, false, 0.0);
+  const TriplanarMapping a = triplanar_mapping(whole, frame, 4.0);
+  const TriplanarMapping b = triplanar_mapping(crop, frame, 4.0);
+  // Half the width: twice the tiles per unit along u; half as tall again along v.
+  EXPECT_DOUBLE_EQ(b.tiles_per_unit, 2.0 * a.tiles_per_unit);
+  EXPECT_DOUBLE_EQ(a.aspect, 1.0);
+  EXPECT_DOUBLE_EQ(b.aspect, 0.5);
+  // Head-on, a texel of the crop covers as much of the plane as a texel of the whole image:
+  // 1 / (tiles_per_unit * 32) along u and aspect / (tiles_per_unit * 16) along v.
+  const double whole_texel = 1.0 / (a.tiles_per_unit * 64.0);
+  EXPECT_DOUBLE_EQ(1.0 / (b.tiles_per_unit * 32.0), whole_texel);
+  EXPECT_DOUBLE_EQ(b.aspect / (b.tiles_per_unit * 16.0), whole_texel);
+}
+
 TEST(Triplanar, SphereShowsNoSeamsInTheBlendZones) {
   const SurfaceMesh sphere = preview_sphere_mesh_for_view(160);
   const TriplanarMapping mapping = mapping_for(sphere);

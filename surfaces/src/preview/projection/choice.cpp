@@ -153,9 +153,22 @@ TriplanarMapping triplanar_mapping(const nlohmann::json& manifest, const ObjectF
       std::isfinite(it->get<double>())) {
     extent = it->get<double>();
   }
+  // A --region crop of w x h texels of a size x size image is w / size of the extent wide.
+  double width_share = 1.0, aspect = 1.0;
+  const auto region = manifest.find("region");
+  const auto size = manifest.find("size");
+  if (region != manifest.end() && region->is_object() && size != manifest.end() &&
+      size->is_number() && size->get<double>() > 0.0) {
+    const double w = region->value("width", 0.0), h = region->value("height", 0.0);
+    if (w > 0.0 && h > 0.0 && std::isfinite(w) && std::isfinite(h)) {
+      width_share = w / size->get<double>();
+      aspect = h / w;
+    }
+  }
   TriplanarMapping mapping;
   mapping.origin = frame.origin;
-  mapping.tiles_per_unit = frame.scale / extent;
+  mapping.tiles_per_unit = frame.scale / (extent * width_share);
+  mapping.aspect = aspect;
   mapping.sharpness = sharpness;
   return mapping;
 }

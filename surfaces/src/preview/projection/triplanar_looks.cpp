@@ -52,11 +52,10 @@ std::array<AxisProjection, 3> axis_projections(const TriplanarMapping& mapping,
     axis.weight /= kept;
     if (axis.weight == 0.0) continue;
     const double k = mapping.tiles_per_unit;
-    axis.uv = {glm::dot(q, axis.u_axis) + 0.5, glm::dot(q, axis.v_axis) + 0.5};
-    axis.duv_dx =
-        k * glm::dvec2(glm::dot(point.dp_dx, axis.u_axis), glm::dot(point.dp_dx, axis.v_axis));
-    axis.duv_dy =
-        k * glm::dvec2(glm::dot(point.dp_dy, axis.u_axis), glm::dot(point.dp_dy, axis.v_axis));
+    const double kv = k / mapping.aspect;
+    axis.uv = {glm::dot(q, axis.u_axis) + 0.5, glm::dot(q, axis.v_axis) / mapping.aspect + 0.5};
+    axis.duv_dx = {k * glm::dot(point.dp_dx, axis.u_axis), kv * glm::dot(point.dp_dx, axis.v_axis)};
+    axis.duv_dy = {k * glm::dot(point.dp_dy, axis.u_axis), kv * glm::dot(point.dp_dy, axis.v_axis)};
   }
   return axes;
 }
@@ -79,8 +78,8 @@ void looks_from_triplanar(const PreviewSurface& surface, std::span<const Surface
       if (surface.normals == NormalSource::bump) {
         // Height per uv unit -> per object unit along the projection's axes.
         const glm::dvec3 h = maps.height_map().value_and_gradient(axis.uv, lod);
-        const glm::dvec3 g =
-            surface.bump_scale * mapping.tiles_per_unit * (h.y * axis.u_axis + h.z * axis.v_axis);
+        const glm::dvec3 g = surface.bump_scale * mapping.tiles_per_unit *
+                             (h.y * axis.u_axis + h.z / mapping.aspect * axis.v_axis);
         gradient += axis.weight * surface_gradient(n, g);
       } else if (surface.normals == NormalSource::normal_map) {
         // The tangent-space normal t over the projection plane is the height field with

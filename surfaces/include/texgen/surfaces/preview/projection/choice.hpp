@@ -55,7 +55,9 @@ std::unique_ptr<core::Field> direct_field(const nlohmann::json& manifest, const 
 
 /// Triplanar placement of the set's tile: centred on frame.origin, one tile per
 /// manifest "extent" texture units (the tile edge `texgen solid --extent` baked, default 1),
-/// so the tile shows the same texture scale as direct mode with the same frame.
+/// so the tile shows the same texture scale as direct mode with the same frame. A set that is
+/// a `--region` crop (manifest "region" and "size") spans its share of the extent, width /
+/// size wide and `aspect` = height / width, so its texels keep the whole image's scale.
 /// `sharpness` 1..64 (throws core::Error otherwise).
 TriplanarMapping triplanar_mapping(const nlohmann::json& manifest, const ObjectFrame& frame,
                                    double sharpness);

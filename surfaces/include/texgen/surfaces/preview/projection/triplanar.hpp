@@ -13,10 +13,14 @@ namespace texgen::surfaces {
 /// Where the tile lies on the object and how sharply the projections hand over.
 struct TriplanarMapping {
   /// Object point at the centre of a tile (object units): projection coordinates are
-  /// (p - origin) * tiles_per_unit + 0.5 along the projection plane's axes.
+  /// (p - origin) * tiles_per_unit + 0.5 along the projection plane's u axis, and that over
+  /// `aspect` along its v axis.
   glm::dvec3 origin{0.0};
-  /// Tiles per object unit, finite and > 0; default 1.
+  /// Tiles per object unit along u, finite and > 0; default 1.
   double tiles_per_unit = 1.0;
+  /// The tile's height over its width, finite and > 0: 1 for a square set, h / w for a
+  /// `--region` crop of w x h texels; default 1.
+  double aspect = 1.0;
   /// Blend exponent k, 1..64: projection a weighs |n_a|^k / sum_b |n_b|^k with n the
   /// interpolated (unperturbed) normal. Larger k narrows the blend zones; default 4.
   double sharpness = 4.0;
