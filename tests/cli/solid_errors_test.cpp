@@ -81,6 +81,20 @@ TEST(CliSolidErrors, MalformedAssignmentsAreRefused) {
   }
 }
 
+// set_fuzz finding: a value that is not JSON is kept as a string, and a string that is not
+// UTF-8 made nlohmann::json throw type_error (not a core::Error) when the colour-ramp
+// reader quoted it in its refusal.
+TEST(CliSolidErrors, AssignmentsThatAreNotUtf8AreRefusedNamingTheOption) {
+  Sandbox sandbox;
+  for (const char* assignment :
+       {"color_ramp=[{\"t\":1,\"colo\x8e\xe1:[1]}]", "mode=\xff", "\xc3=1"}) {
+    const std::string line = expect_refused(
+        sandbox, std::string("solid marble --size 8 -o out --set '") + assignment + "'");
+    EXPECT_NE(line.find("--set"), std::string::npos) << line;
+    EXPECT_NE(line.find("not UTF-8"), std::string::npos) << line;
+  }
+}
+
 TEST(CliSolidErrors, OutOfRangeOrMistypedParameterIsRefused) {
   Sandbox sandbox;
   expect_refused(sandbox, "solid marble --size 8 -o out --set amplitude=-1");

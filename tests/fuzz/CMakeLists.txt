@@ -26,28 +26,33 @@ texgen_fuzz_objects(fuzz_mesh_io SOURCES surfaces/src/io/import*.cpp surfaces/sr
 texgen_fuzz_objects(fuzz_lights SOURCES surfaces/src/preview/lights_json.cpp
   surfaces/src/preview/studio_lights.cpp LIBS texgen::core glm::glm)
 texgen_fuzz_objects(fuzz_rd_system SOURCES surfaces/src/reaction_diffusion/system.cpp
-  surfaces/src/reaction_diffusion/stability.cpp LIBS texgen::procedural texgen::core Eigen3::Eigen)
+  surfaces/src/reaction_diffusion/stability.cpp surfaces/src/reaction_diffusion/variation.cpp
+  LIBS texgen::procedural texgen::core Eigen3::Eigen)
 # Not the synthesis search itself (gcc-only target_clones + flatten; not a reader either).
 texgen_fuzz_objects(fuzz_synthesis SOURCES synthesis/src/exemplar/*.cpp
   synthesis/src/plane/settings.cpp
   LIBS texgen::core TBB::tbb Eigen3::Eigen)
 
-# The preset and --set harnesses need the whole of texgen::procedural and stay outside
-# `fuzzers` (and so outside scripts/fuzz.sh and CI) until they have been built and run once
-# (docs/reliability.md, "Not done"); build them by name.
-set(pending_fuzzers preset_fuzz set_fuzz)
+# The preset and --set harnesses link the whole of texgen::procedural. Its SIMD noise kernels
+# are not readers (the harnesses evaluate a field at three points), and under the sanitizers
+# clang 14 spends over ten minutes on each: they are built uninstrumented (about 30 s each),
+# and without -Wpass-failed (uninstrumented at -O1, clang 14 reports an unroll pragma of
+# noise_fractal-inl.h it cannot honour).
+file(GLOB noise_kernels "${PROJECT_SOURCE_DIR}/procedural/src/noise_kernels_*.cpp")
+set_property(SOURCE ${noise_kernels} DIRECTORY "${PROJECT_SOURCE_DIR}/procedural" APPEND
+  PROPERTY COMPILE_OPTIONS -fno-sanitize=all -Wno-pass-failed)
+# clang 14 (not gcc) reports a float passed as a double in noise_validate.cpp (noise code,
+# outside this work): tolerated here until it is fixed there.
+set_property(SOURCE "${PROJECT_SOURCE_DIR}/procedural/src/noise_validate.cpp" DIRECTORY
+  "${PROJECT_SOURCE_DIR}/procedural" APPEND PROPERTY COMPILE_OPTIONS -Wno-double-promotion)
 
-# texgen_fuzzer(NAME SOURCE LIBS...): a harness executable, part of `fuzzers` unless pending.
+# texgen_fuzzer(NAME SOURCE LIBS...): a harness executable, part of `fuzzers`.
 function(texgen_fuzzer name source)
   add_executable(${name} ${source})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE ${ARGN} texgen_compile_options)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
-  if(name IN_LIST pending_fuzzers)
-    set_target_properties(${name} PROPERTIES EXCLUDE_FROM_ALL ON)
-  else()
-    add_dependencies(fuzzers ${name})
-  endif()
+  add_dependencies(fuzzers ${name})
 endfunction()
 
 foreach(format obj off ply stl gltf glb)

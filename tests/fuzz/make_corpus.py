@@ -112,7 +112,11 @@ def manifest(**changes):
 
 
 def main():
+    # The inputs of fuzzer findings (finding_*, added by hand with their fix) stay.
+    findings = {path.relative_to(OUT): path.read_bytes() for path in OUT.glob("*/finding_*")}
     shutil.rmtree(OUT, ignore_errors=True)
+    for name, data in findings.items():
+        put(name.parent.name, name.name, data, truncate=False)
     copy_test_data("mesh_obj_fuzz", ".obj")
     copy_test_data("mesh_off_fuzz", ".off")
     copy_test_data("mesh_ply_fuzz", ".ply")

@@ -8,6 +8,22 @@
 
 namespace texgen::cli {
 
+namespace {
+
+// nlohmann::json stores any bytes as a string but cannot write one that is not UTF-8 (it
+// throws type_error), and every message that quotes a refused value writes it: such an
+// assignment is refused here, where it enters.
+bool is_utf8(const std::string& text) {
+  try {
+    (void)nlohmann::json(text).dump();
+    return true;
+  } catch (const nlohmann::json::type_error&) {
+    return false;
+  }
+}
+
+}  // namespace
+
 nlohmann::json parse_assignments(const std::vector<std::string>& assignments) {
   nlohmann::json result = nlohmann::json::object();
   for (const std::string& assignment : assignments) {
@@ -16,6 +32,9 @@ nlohmann::json parse_assignments(const std::vector<std::string>& assignments) {
       throw core::Error("--set " + assignment,
                         "expected key=value with a non-empty key and value, e.g. --set "
                         "octaves=6; texgen solid --list shows the keys");
+    }
+    if (!is_utf8(assignment)) {
+      throw core::Error("--set " + assignment, "is not UTF-8 text");
     }
     const std::string key = assignment.substr(0, equals);
     const std::string text = assignment.substr(equals + 1);

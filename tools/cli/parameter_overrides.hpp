@@ -13,7 +13,7 @@ namespace texgen::cli {
 /// Parses `key=value` strings into a JSON object. The value is read as JSON when it parses
 /// (`3`, `0.5`, `true`, `[1,2,3]`, `"text"`), else taken as a plain string (`mode=ridged`).
 /// A later assignment of the same key wins. Throws core::Error for a missing '=', an empty
-/// key or an empty value.
+/// key or an empty value, and for an assignment that is not UTF-8 text.
 nlohmann::json parse_assignments(const std::vector<std::string>& assignments);
 
 /// `--seed` text as a seed: a whole number 0..2^64-1, or `fallback` when `text` is empty.
