@@ -12,7 +12,7 @@ std::uint64_t edge_key(std::uint64_t a, std::uint64_t b) {
   return (std::min(a, b) << 32) | std::max(a, b);
 }
 
-// Ear clipping is O(n^2); trying every start is only worth it for ordinary polygons.
+// Each start is a whole triangulation: trying every one is only worth it for ordinary polygons.
 constexpr std::size_t kMaxRotatedCorners = 16;
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -103,6 +104,38 @@ TEST(ReaderFindings, LargeConvexPolygonIsTheFanFromCornerZero) {
     for (const auto vh : mesh.mesh.fv_range(fh)) at_corner_zero += vh.idx() == 0 ? 1 : 0;
   }
   EXPECT_EQ(at_corner_zero, mesh.mesh.n_faces());
+}
+
+// Scaling: a concave polygon was ear-clipped with every ear tested against every corner
+// (0.78 s for this comb of 20,003 corners, four times that at twice the corners); ears are
+// now tested against the reflex corners in their box only. A comb on one long side needs
+// long, thin triangles: each must still be whole, counter-clockwise and inside the outline.
+TEST(ReaderFindings, LargeConcaveCombIsTriangulatedInsideItsOutline) {
+  ScratchDir dir;
+  constexpr int kTeeth = 10000;  // corners: the two of the base, then 2 * kTeeth + 1 on top
+  std::string obj = "v 0 0 0\nv " + std::to_string(kTeeth) + " 0 0\n";
+  for (int i = 2 * kTeeth; i >= 0; --i) {
+    obj += "v " + std::to_string(i / 2) + (i % 2 == 1 ? ".5" : "") + (i % 2 == 1 ? " 10" : " 1") +
+           " 0\n";
+  }
+  const int corners = 2 * kTeeth + 3;
+  obj += "f";
+  for (int k = 1; k <= corners; ++k) obj += " " + std::to_string(k);
+  const SurfaceMesh mesh = import_mesh(write(dir, "comb.obj", obj + "\n"));
+  ASSERT_EQ(mesh.mesh.n_faces(), static_cast<std::size_t>(corners - 2));
+  double area = 0.0;
+  std::size_t turned_over = 0;
+  for (const auto fh : mesh.mesh.faces()) {
+    std::array<TriMesh::Point, 3> p;
+    std::size_t i = 0;
+    for (const auto vh : mesh.mesh.fv_range(fh)) p[i++] = mesh.mesh.point(vh);
+    const double twice =
+        (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]);
+    turned_over += twice > 0.0 ? 0 : 1;
+    area += 0.5 * twice;
+  }
+  EXPECT_EQ(turned_over, 0u);
+  EXPECT_NEAR(area, kTeeth * (1.0 + 4.5), 1e-6);  // the base strip and a triangle a tooth
 }
 
 }  // namespace

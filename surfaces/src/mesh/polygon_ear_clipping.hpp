@@ -1,0 +1,22 @@
+#pragma once
+// Ear clipping of one simple polygon in the plane, in near-linear time: an ear is tested only
+// against the corners that can block it (reflex or flat ones), found through a z-order index
+// of them over the polygon's bounding box (the approach of mapbox/earcut).
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+namespace texgen::surfaces::detail {
+
+/// Triangles (indices into `corners`, counter-clockwise) covering the counter-clockwise
+/// polygon `corners` (at least 3): always corners.size() - 2 of them. The walk starts at
+/// corner 1 and, after each ear, goes on at the corner after it, so runs of convex corners
+/// become fans. A rest without an ear (a self-intersecting or degenerate polygon) is fanned
+/// so that every corner is still covered.
+std::vector<std::array<std::uint32_t, 3>> clip_ears(std::span<const glm::dvec2> corners);
+
+}  // namespace texgen::surfaces::detail
