@@ -41,21 +41,22 @@ dictionary() {
 }
 
 # Per-harness flags: OpenImageIO keeps process-wide caches (ustrings, image cache entries)
-# that LeakSanitizer reports as leaks, so the image harnesses run without leak detection.
+# that LeakSanitizer reports as leaks, so the image and environment-map harnesses run
+# without leak detection.
 extra_flags() {
   case "$1" in
-    image_*) echo "-detect_leaks=0" ;;
+    image_* | environment_*) echo "-detect_leaks=0" ;;
   esac
 }
 
-# By default every harness but the image ones: libpng and OpenEXR (under OpenImageIO; not
-# ours, not instrumented) spend longer than -timeout on some tiny malformed headers within
-# seconds of fuzzing, so those run only when named (see docs/reliability.md).
+# By default every harness but the image and environment-map ones: libpng and OpenEXR (under
+# OpenImageIO; not ours, not instrumented) spend longer than -timeout on some tiny malformed
+# headers within seconds of fuzzing, so those run only when named (see docs/reliability.md).
 harnesses=("$@")
 if [ ${#harnesses[@]} -eq 0 ]; then
   for exe in "$bin"/*_fuzz; do
     case "$(basename "$exe")" in
-      image_*) ;;
+      image_* | environment_*) ;;
       *) harnesses+=("$(basename "$exe")") ;;
     esac
   done

@@ -70,7 +70,13 @@ texgen_fuzzer(manifest_fuzz manifest_fuzz.cpp texgen::core)
 texgen_fuzzer(batch_fuzz batch_fuzz.cpp texgen::core nlohmann_json::nlohmann_json)
 target_sources(batch_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli/batch_jobs.cpp)
 target_include_directories(batch_fuzz PRIVATE ${PROJECT_SOURCE_DIR}/tools/cli)
+# Environment maps (`preview --env`): the loader and the lat-long map, not the renderer.
+texgen_fuzz_objects(fuzz_environment SOURCES surfaces/src/preview/environment_file.cpp
+  surfaces/src/preview/maps.cpp surfaces/src/preview/mip.cpp LIBS texgen::core glm::glm)
 foreach(format png exr)
   texgen_fuzzer(image_${format}_fuzz image_fuzz.cpp fuzz_synthesis)
   target_compile_definitions(image_${format}_fuzz PRIVATE TEXGEN_FUZZ_EXTENSION=".${format}")
+  texgen_fuzzer(environment_${format}_fuzz environment_fuzz.cpp fuzz_environment)
+  target_compile_definitions(environment_${format}_fuzz PRIVATE
+    TEXGEN_FUZZ_EXTENSION=".${format}")
 endforeach()

@@ -163,6 +163,8 @@ def main():
             subprocess.run(["oiiotool", "--pattern", "checker:width=2:height=2", "6x5", channels,
                             "-d", pixel, "-o", str(scratch / name)], check=True)
             put(harness, name, (scratch / name).read_bytes())
+            # Environment maps are read from the same formats (one channel is refused there).
+            put(harness.replace("image_", "environment_"), name, (scratch / name).read_bytes())
     shutil.rmtree(scratch)
 
 

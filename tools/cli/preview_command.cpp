@@ -14,18 +14,17 @@
 #include <string>
 #include <vector>
 
-#include <OpenImageIO/imagebuf.h>
 #include <glm/geometric.hpp>
 
 #include "global_options.hpp"
 #include "memory_limit.hpp"
 #include "texgen/core/error.hpp"
-#include "texgen/core/memory_budget.hpp"
 #include "texgen/core/progress.hpp"
 #include "texgen/core/staged_files.hpp"
 #include "texgen/core/text_file.hpp"
 #include "texgen/core/texture_set_reader.hpp"
 #include "texgen/surfaces/io/import.hpp"
+#include "texgen/surfaces/preview/environment_file.hpp"
 #include "texgen/surfaces/preview/memory.hpp"
 #include "texgen/surfaces/preview/output.hpp"
 #include "texgen/surfaces/preview/projection/choice.hpp"
@@ -140,35 +139,6 @@ surfaces::SurfaceMesh load_mesh(const std::string& mesh, int pixels_across) {
   return surfaces::import_mesh(mesh);
 }
 
-/// An environment image as linear RGB: 8/16-bit files are taken as sRGB, float as linear.
-OIIO::ImageBuf load_environment(const std::string& path) {
-  OIIO::ImageBuf file(path);
-  const OIIO::ImageSpec& header = file.spec();  // the header only, before decoding
-  core::require_image_memory(path, header.width, header.height, header.depth, header.nchannels);
-  if (!file.read(0, 0, true, OIIO::TypeDesc::FLOAT)) {
-    throw core::Error(path, "cannot read the environment map: " + file.geterror());
-  }
-  if (file.nchannels() < 3) throw core::Error(path, "the environment map must be RGB");
-  const OIIO::TypeDesc stored = file.spec().format;
-  OIIO::ImageBuf linear(
-      OIIO::ImageSpec(file.spec().width, file.spec().height, 3, OIIO::TypeDesc::FLOAT));
-  std::vector<float> values(static_cast<std::size_t>(file.spec().width) *
-                            static_cast<std::size_t>(file.spec().height) * 3);
-  OIIO::ROI rgb = file.roi();
-  rgb.chbegin = 0;
-  rgb.chend = 3;
-  file.get_pixels(rgb, OIIO::TypeDesc::FLOAT, values.data());
-  if (stored == OIIO::TypeDesc::UINT8 || stored == OIIO::TypeDesc::UINT16) {
-    for (float& v : values) {
-      v = v <= 0.04045f
-              ? v / 12.92f
-              : static_cast<float>(std::pow((static_cast<double>(v) + 0.055) / 1.055, 2.4));
-    }
-  }
-  linear.set_pixels(linear.roi(), OIIO::TypeDesc::FLOAT, values.data());
-  return linear;
-}
-
 surfaces::NormalSource parse_normals(const std::string& text) {
   if (text == "bump") return surfaces::NormalSource::bump;
   if (text == "normal-map") return surfaces::NormalSource::normal_map;
@@ -249,7 +219,7 @@ void run_preview(const PreviewRequest& request, const GlobalOptions& global) {
   surface.bump_scale = request.bump_scale;
   std::optional<surfaces::PreviewEnvironment> environment;
   if (!request.environment.empty()) {
-    environment.emplace(load_environment(request.environment));
+    environment.emplace(surfaces::load_environment(request.environment));
     surface.environment = &*environment;
     if (!request.reflectivity && surface.material.reflectivity == 0.0)
       surface.material.reflectivity = 0.5;
