@@ -72,6 +72,9 @@ fs::path map_path(const nlohmann::json& manifest, const fs::path& manifest_path,
   return path;
 }
 
+// The conversion buffer OpenImageIO's read_image allocates (1 << 26 bytes).
+constexpr std::size_t kConversionBufferBytes = std::size_t{1} << 26;
+
 std::unique_ptr<OIIO::ImageInput> open_image(const fs::path& path) {
   auto input = OIIO::ImageInput::open(path.string());
   if (!input) {
@@ -103,7 +106,22 @@ MapPixels read_map(const fs::path& path, const char* which, int min_channels, in
   MapPixels map{spec.width, spec.height, spec.nchannels, {}};
   map.values.resize(static_cast<std::size_t>(map.width) * static_cast<std::size_t>(map.height) *
                     static_cast<std::size_t>(map.channels));
-  if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, map.values.data())) {
+  // Asked for floats, OpenImageIO converts through a buffer of 64 MiB whatever the image's
+  // size (ASan makes that slow): a map smaller than that, of one pixel type for all its
+  // channels, is decoded as stored (TypeUnknown) and converted here, so reading never takes
+  // more memory than before.
+  const OIIO::TypeDesc stored = spec.format;
+  const std::size_t native_bytes = map.values.size() * stored.size();
+  bool read = false;
+  if (native_bytes <= kConversionBufferBytes && spec.channelformats.empty()) {
+    std::vector<unsigned char> native(native_bytes);
+    read = input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeUnknown, native.data()) &&
+           OIIO::convert_pixel_values(stored, native.data(), OIIO::TypeDesc::FLOAT,
+                                      map.values.data(), static_cast<int>(map.values.size()));
+  } else {
+    read = input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, map.values.data());
+  }
+  if (!read) {
     throw Error(path.string(), "cannot decode the image: " + or_unknown(input->geterror()));
   }
   return map;
