@@ -22,8 +22,9 @@ std::uint32_t little_endian_u32(std::string_view bytes, std::size_t offset) {
   return value;
 }
 
-// The JSON text of a .gltf (all of it) or a .glb (its first chunk, when that is JSON).
-std::string_view json_text(std::string_view bytes, bool binary) {
+}  // namespace
+
+std::string_view gltf_json_text(std::string_view bytes, bool binary) {
   if (!binary) return bytes;
   constexpr std::size_t kHeader = 12;
   constexpr std::size_t kChunkHeader = 8;
@@ -34,6 +35,8 @@ std::string_view json_text(std::string_view bytes, bool binary) {
   if (length > bytes.size() - kHeader - kChunkHeader) return {};
   return bytes.substr(kHeader + kChunkHeader, length);
 }
+
+namespace {
 
 // RFC 3986: ALPHA *( ALPHA / DIGIT / "+" / "-" / "." ) ":".
 bool has_scheme(std::string_view uri) {
@@ -108,7 +111,7 @@ void check_uris_of(const std::filesystem::path& path, const nlohmann::json& gltf
 }  // namespace
 
 void check_gltf_uris(const std::filesystem::path& path, std::string_view bytes, bool binary) {
-  const std::string_view text = json_text(bytes, binary);
+  const std::string_view text = gltf_json_text(bytes, binary);
   const nlohmann::json gltf = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
   if (gltf.is_discarded() || !gltf.is_object()) return;
   check_uris_of(path, gltf, "buffers", "buffer");

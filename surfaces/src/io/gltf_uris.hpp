@@ -7,6 +7,10 @@
 
 namespace texgen::surfaces::detail {
 
+/// The JSON text of a .gltf (all of `bytes`) or of a .glb (`binary`: its first chunk when
+/// that is JSON, else empty).
+std::string_view gltf_json_text(std::string_view bytes, bool binary);
+
 /// Refuses (core::Error(path, ...), naming the uri) a buffer or image uri that is absolute,
 /// leads outside the glTF file's folder (`..`, after percent-decoding and normalising
 /// without touching the disk), or has a scheme other than a base64 `data:` tinygltf decodes

@@ -21,6 +21,7 @@
 #include <glm/matrix.hpp>
 
 #include "io/gltf_accessors.hpp"
+#include "io/gltf_nesting.hpp"
 #include "io/gltf_uris.hpp"
 #include "io/import_text.hpp"
 #include "io/mesh_readers.hpp"
@@ -219,6 +220,7 @@ RawMesh read_gltf(const std::filesystem::path& path) {
   // Read once here, so the uris are checked before tinygltf opens any file they name.
   const std::string bytes = read_file_bytes(path);
   check_gltf_uris(path, bytes, binary);
+  check_gltf_nesting(path, bytes, binary);
   if (bytes.size() > std::numeric_limits<unsigned int>::max()) {
     fail(path, "the file is larger than tinygltf reads (4 GiB)");
   }

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -104,6 +105,37 @@ TEST(ReaderFindings, LargeConvexPolygonIsTheFanFromCornerZero) {
     for (const auto vh : mesh.mesh.fv_range(fh)) at_corner_zero += vh.idx() == 0 ? 1 : 0;
   }
   EXPECT_EQ(at_corner_zero, mesh.mesh.n_faces());
+}
+
+// Scaling finding (tests/fuzz/scaling.py): 256 KiB of nested arrays in a glTF's extras
+// overflowed the stack inside tinygltf, which converts the JSON recursively (a crash, not an
+// error); nesting deeper than 256 levels is refused before tinygltf reads the file, for
+// .gltf and .glb alike.
+TEST(ReaderFindings, GltfNestedDeeperThanTinygltfCanRecurseIsRefused) {
+  ScratchDir dir;
+  constexpr int kDepth = 131072;
+  const std::string json = R"({"asset":{"version":"2.0"},"extras":)" + std::string(kDepth, '[') +
+                           std::string(kDepth, ']') + "}";
+  const std::string gltf = import_error_of(write(dir, "deep.gltf", json));
+  EXPECT_NE(gltf.find("deep.gltf"), std::string::npos) << gltf;
+  EXPECT_NE(gltf.find("nests 131073 levels"), std::string::npos) << gltf;
+  std::string glb = "glTF";
+  const auto put_u32 = [&glb](std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) glb += static_cast<char>((v >> (8 * i)) & 0xFF);
+  };
+  const std::string padded = json + std::string((4 - json.size() % 4) % 4, ' ');
+  put_u32(2);
+  put_u32(static_cast<std::uint32_t>(12 + 8 + padded.size()));
+  put_u32(static_cast<std::uint32_t>(padded.size()));
+  put_u32(0x4E4F534A);  // "JSON"
+  EXPECT_NE(import_error_of(write(dir, "deep.glb", glb + padded)).find("levels deep"),
+            std::string::npos);
+  // Brackets in strings are text, and ordinary nesting is read on.
+  EXPECT_EQ(import_error_of(write(dir, "text.gltf",
+                                  R"({"asset":{"version":"2.0"},"extras":")" +
+                                      std::string(kDepth, '[') + R"("})"))
+                .find("levels deep"),
+            std::string::npos);
 }
 
 // Scaling: a concave polygon was ear-clipped with every ear tested against every corner
