@@ -1,12 +1,17 @@
 #!/usr/bin/env python3
 """Superlinearity check of the readers: generates large adversarial inputs at 1/4, 1/2 and
 1 MiB, runs the fuzz harness binary on each (one execution, sanitizers on) and prints the
-time per size. Linear reading doubles the time with the size (ratios near 2); the process
-start-up is measured on an empty input and subtracted.
+time per size. Linear reading doubles the time with the size (ratios near 2). The time is
+CPU time (user + system), less sensitive than wall time to a shared machine: one process
+executes the input SCALING_REPEATS times (default 5), less the same for an empty input, per
+execution; the median of three such measurements.
 Usage: tests/fuzz/scaling.py [BUILD_DIR]  (default build/fuzz, built by scripts/fuzz.sh)."""
 
 import math
+import os
 import pathlib
+import resource
+import statistics
 import struct
 import subprocess
 import sys
@@ -14,25 +19,32 @@ import tempfile
 import time
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-REPEATS = 1  # best of; raise on a quiet machine
+REPEATS = int(os.environ.get("SCALING_REPEATS", "5"))  # the median of
 BIN = pathlib.Path(sys.argv[1] if len(sys.argv) > 1 else ROOT / "build" / "fuzz") / "tests" / "fuzz"
 
 
-def grid_obj(size):  # many short lines: a triangulated grid
-    n = max(2, int(math.sqrt(size / 40)))
+def grid_obj(size):  # many short lines: a triangulated grid (about `size` bytes, whole)
+    n = max(2, int(math.sqrt(size / 45)))
     lines = ["v %d %d 0" % (i, j) for j in range(n) for i in range(n)]
     for j in range(n - 1):
         for i in range(n - 1):
             a = j * n + i + 1
             lines.append("f %d %d %d" % (a, a + 1, a + n + 1))
             lines.append("f %d %d %d" % (a, a + n + 1, a + n))
-    return "\n".join(lines).encode()[:size]
+    return ("\n".join(lines) + "\n").encode()
 
 
 def polygon_obj(size):  # one convex polygon with every vertex: the triangulation's worst case
     n = size // 40
     lines = ["v %.6f %.6f 0" % (math.cos(2 * math.pi * k / n), math.sin(2 * math.pi * k / n)) for k in range(n)]
     return ("\n".join(lines) + "\nf " + " ".join(str(k + 1) for k in range(n)) + "\n").encode()
+
+
+def comb_obj(size):  # one concave polygon: a comb of thin teeth on one long side
+    teeth = size // 48
+    lines = ["v 0 0 0", "v %d 0 0" % teeth]
+    lines += ["v %g %d 0" % (i / 2, 10 if i % 2 else 1) for i in range(2 * teeth, -1, -1)]
+    return ("\n".join(lines) + "\nf " + " ".join(str(k + 1) for k in range(len(lines))) + "\n").encode()
 
 
 def continued_obj(size):  # one record continued over many lines
@@ -84,6 +96,7 @@ def long_preset(size):
 CASES = [
     ("mesh_obj_fuzz", "grid", grid_obj),
     ("mesh_obj_fuzz", "one polygon", polygon_obj),
+    ("mesh_obj_fuzz", "concave comb", comb_obj),
     ("mesh_obj_fuzz", "continued record", continued_obj),
     ("mesh_off_fuzz", "grid", grid_off),
     ("mesh_ply_fuzz", "binary grid", binary_ply),
@@ -95,15 +108,18 @@ CASES = [
 ]
 
 
-def run(harness, path):
-    best = float("inf")
-    for _ in range(REPEATS):
-        start = time.perf_counter()
-        result = subprocess.run([str(BIN / harness), str(path)], capture_output=True)
-        best = min(best, time.perf_counter() - start)
-        if result.returncode != 0:
-            sys.exit("%s failed on %s:\n%s" % (harness, path, result.stderr.decode()[-2000:]))
-    return best
+def cpu_seconds(harness, path):
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    result = subprocess.run([str(BIN / harness)] + [str(path)] * REPEATS, capture_output=True)
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if result.returncode != 0:
+        sys.exit("%s failed on %s:\n%s" % (harness, path, result.stderr.decode()[-2000:]))
+    return (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+
+
+def run(harness, path, empty):
+    return statistics.median(
+        (cpu_seconds(harness, path) - cpu_seconds(harness, empty)) / REPEATS for _ in range(3))
 
 
 def main():
@@ -116,15 +132,14 @@ def main():
             if not (BIN / harness).exists():
                 print("%-16s %-18s not built" % (harness, label))
                 continue
-            base = run(harness, empty)
             times = []
             for size in sizes:
                 path = pathlib.Path(scratch) / ("%s_%d" % (harness, size))
                 path.write_bytes(make(size))
-                times.append(max(run(harness, path) - base, 1e-4))
+                times.append(max(run(harness, path, empty), 1e-3))
             ratios = [b / a for a, b in zip(times, times[1:])]
             print("%-16s %-18s %s  %s" % (harness, label, "  ".join("%7.3f s" % t for t in times),
-                                        " ".join("%.2f" % r for r in ratios)))
+                                        " ".join("%.2f" % r for r in ratios)), flush=True)
 
 
 if __name__ == "__main__":
