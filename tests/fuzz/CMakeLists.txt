@@ -34,13 +34,12 @@ texgen_fuzz_objects(fuzz_synthesis SOURCES synthesis/src/exemplar/*.cpp
   LIBS texgen::core TBB::tbb Eigen3::Eigen)
 
 # The preset and --set harnesses link the whole of texgen::procedural. Its SIMD noise kernels
-# are not readers (the harnesses evaluate a field at three points), and under the sanitizers
-# clang 14 spends over ten minutes on each: they are built uninstrumented (about 30 s each),
-# and without -Wpass-failed (uninstrumented at -O1, clang 14 reports an unroll pragma of
-# noise_fractal-inl.h it cannot honour).
+# are not readers (the harnesses evaluate a field at three points), and clang 14 spends over
+# ten minutes on some of them under the sanitizers, and 22-120 s CPU each uninstrumented at
+# -O1: they are built uninstrumented at -O0, about 1 s each.
 file(GLOB noise_kernels "${PROJECT_SOURCE_DIR}/procedural/src/noise_kernels_*.cpp")
 set_property(SOURCE ${noise_kernels} DIRECTORY "${PROJECT_SOURCE_DIR}/procedural" APPEND
-  PROPERTY COMPILE_OPTIONS -fno-sanitize=all -Wno-pass-failed)
+  PROPERTY COMPILE_OPTIONS -fno-sanitize=all -O0)
 # clang 14 (not gcc) reports a float passed as a double in noise_validate.cpp (noise code,
 # outside this work): tolerated here until it is fixed there.
 set_property(SOURCE "${PROJECT_SOURCE_DIR}/procedural/src/noise_validate.cpp" DIRECTORY
