@@ -1,6 +1,7 @@
 #include "texgen/synthesis/plane/settings.hpp"
 
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "texgen/core/error.hpp"
@@ -74,7 +75,14 @@ SynthesisSettings apply_settings(SynthesisSettings settings, const nlohmann::jso
       throw core::Error("--set " + key + "=" + value.dump(),
                         found->integer ? "give a whole number" : "give a number");
     }
-    found->set(settings, value.get<double>());
+    const double number = value.get<double>();
+    // An integer setting is cast to int: a whole number beyond an int's range is refused
+    // before the cast (its own range is checked where the setting is used).
+    if (found->integer &&
+        !(number >= std::numeric_limits<int>::min() && number <= std::numeric_limits<int>::max())) {
+      throw core::Error("--set " + key + "=" + value.dump(), "is out of range");
+    }
+    found->set(settings, number);
   }
   return settings;
 }
