@@ -1,7 +1,9 @@
 #pragma once
-// Ear clipping of one simple polygon in the plane, in near-linear time: an ear is tested only
-// against the corners that can block it (reflex or flat ones), found through a z-order index
-// of them over the polygon's bounding box (the approach of mapbox/earcut).
+// Ear clipping of one simple polygon in the plane: an ear is tested only against the corners
+// that can block it (reflex ones, spikes, repeated points), found through a z-order index of
+// them over the polygon's bounding box (the approach of mapbox/earcut). Near-linear for combs
+// and ordinary polygons; long thin ears over many reflex corners, or many walks round a
+// spiral, are still superlinear (figures in docs/reliability.md).
 
 #include <array>
 #include <cstdint>
