@@ -112,7 +112,11 @@ def manifest(**changes):
 
 
 def main():
+    # The inputs of fuzzer findings (finding_*, added by hand with their fix) stay.
+    findings = {path.relative_to(OUT): path.read_bytes() for path in OUT.glob("*/finding_*")}
     shutil.rmtree(OUT, ignore_errors=True)
+    for name, data in findings.items():
+        put(name.parent.name, name.name, data, truncate=False)
     copy_test_data("mesh_obj_fuzz", ".obj")
     copy_test_data("mesh_off_fuzz", ".off")
     copy_test_data("mesh_ply_fuzz", ".ply")
@@ -159,6 +163,8 @@ def main():
             subprocess.run(["oiiotool", "--pattern", "checker:width=2:height=2", "6x5", channels,
                             "-d", pixel, "-o", str(scratch / name)], check=True)
             put(harness, name, (scratch / name).read_bytes())
+            # Environment maps are read from the same formats (one channel is refused there).
+            put(harness.replace("image_", "environment_"), name, (scratch / name).read_bytes())
     shutil.rmtree(scratch)
 
 

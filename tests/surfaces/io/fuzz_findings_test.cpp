@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <string>
@@ -103,6 +105,69 @@ TEST(ReaderFindings, LargeConvexPolygonIsTheFanFromCornerZero) {
     for (const auto vh : mesh.mesh.fv_range(fh)) at_corner_zero += vh.idx() == 0 ? 1 : 0;
   }
   EXPECT_EQ(at_corner_zero, mesh.mesh.n_faces());
+}
+
+// Scaling finding (tests/fuzz/scaling.py): 256 KiB of nested arrays in a glTF's extras
+// overflowed the stack inside tinygltf, which converts the JSON recursively (a crash, not an
+// error); nesting deeper than 256 levels is refused before tinygltf reads the file, for
+// .gltf and .glb alike.
+TEST(ReaderFindings, GltfNestedDeeperThanTinygltfCanRecurseIsRefused) {
+  ScratchDir dir;
+  constexpr int kDepth = 131072;
+  const std::string json = R"({"asset":{"version":"2.0"},"extras":)" + std::string(kDepth, '[') +
+                           std::string(kDepth, ']') + "}";
+  const std::string gltf = import_error_of(write(dir, "deep.gltf", json));
+  EXPECT_NE(gltf.find("deep.gltf"), std::string::npos) << gltf;
+  EXPECT_NE(gltf.find("nests 131073 levels"), std::string::npos) << gltf;
+  std::string glb = "glTF";
+  const auto put_u32 = [&glb](std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) glb += static_cast<char>((v >> (8 * i)) & 0xFF);
+  };
+  const std::string padded = json + std::string((4 - json.size() % 4) % 4, ' ');
+  put_u32(2);
+  put_u32(static_cast<std::uint32_t>(12 + 8 + padded.size()));
+  put_u32(static_cast<std::uint32_t>(padded.size()));
+  put_u32(0x4E4F534A);  // "JSON"
+  EXPECT_NE(import_error_of(write(dir, "deep.glb", glb + padded)).find("levels deep"),
+            std::string::npos);
+  // Brackets in strings are text, and ordinary nesting is read on.
+  EXPECT_EQ(import_error_of(write(dir, "text.gltf",
+                                  R"({"asset":{"version":"2.0"},"extras":")" +
+                                      std::string(kDepth, '[') + R"("})"))
+                .find("levels deep"),
+            std::string::npos);
+}
+
+// Scaling: a concave polygon was ear-clipped with every ear tested against every corner
+// (0.78 s for this comb of 20,003 corners, four times that at twice the corners); ears are
+// now tested against the reflex corners in their box only. A comb on one long side needs
+// long, thin triangles: each must still be whole, counter-clockwise and inside the outline.
+TEST(ReaderFindings, LargeConcaveCombIsTriangulatedInsideItsOutline) {
+  ScratchDir dir;
+  constexpr int kTeeth = 10000;  // corners: the two of the base, then 2 * kTeeth + 1 on top
+  std::string obj = "v 0 0 0\nv " + std::to_string(kTeeth) + " 0 0\n";
+  for (int i = 2 * kTeeth; i >= 0; --i) {
+    obj += "v " + std::to_string(i / 2) + (i % 2 == 1 ? ".5" : "") + (i % 2 == 1 ? " 10" : " 1") +
+           " 0\n";
+  }
+  const int corners = 2 * kTeeth + 3;
+  obj += "f";
+  for (int k = 1; k <= corners; ++k) obj += " " + std::to_string(k);
+  const SurfaceMesh mesh = import_mesh(write(dir, "comb.obj", obj + "\n"));
+  ASSERT_EQ(mesh.mesh.n_faces(), static_cast<std::size_t>(corners - 2));
+  double area = 0.0;
+  std::size_t turned_over = 0;
+  for (const auto fh : mesh.mesh.faces()) {
+    std::array<TriMesh::Point, 3> p;
+    std::size_t i = 0;
+    for (const auto vh : mesh.mesh.fv_range(fh)) p[i++] = mesh.mesh.point(vh);
+    const double twice =
+        (p[1][0] - p[0][0]) * (p[2][1] - p[0][1]) - (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]);
+    turned_over += twice > 0.0 ? 0 : 1;
+    area += 0.5 * twice;
+  }
+  EXPECT_EQ(turned_over, 0u);
+  EXPECT_NEAR(area, kTeeth * (1.0 + 4.5), 1e-6);  // the base strip and a triangle a tooth
 }
 
 }  // namespace
