@@ -40,10 +40,6 @@ texgen_fuzz_objects(fuzz_synthesis SOURCES synthesis/src/exemplar/*.cpp
 file(GLOB noise_kernels "${PROJECT_SOURCE_DIR}/procedural/src/noise_kernels_*.cpp")
 set_property(SOURCE ${noise_kernels} DIRECTORY "${PROJECT_SOURCE_DIR}/procedural" APPEND
   PROPERTY COMPILE_OPTIONS -fno-sanitize=all -O0)
-# clang 14 (not gcc) reports a float passed as a double in noise_validate.cpp (noise code,
-# outside this work): tolerated here until it is fixed there.
-set_property(SOURCE "${PROJECT_SOURCE_DIR}/procedural/src/noise_validate.cpp" DIRECTORY
-  "${PROJECT_SOURCE_DIR}/procedural" APPEND PROPERTY COMPILE_OPTIONS -Wno-double-promotion)
 
 # texgen_fuzzer(NAME SOURCE LIBS...): a harness executable, part of `fuzzers`.
 function(texgen_fuzzer name source)
