@@ -13,6 +13,7 @@
 #include "texgen/core/contained_path.hpp"
 #include "texgen/core/error.hpp"
 #include "texgen/core/memory_budget.hpp"
+#include "texgen/core/srgb.hpp"
 #include "texture_set_manifest.hpp"
 
 namespace texgen::core {
@@ -127,9 +128,9 @@ MapPixels read_map(const fs::path& path, const char* which, int min_channels, in
   return map;
 }
 
-float srgb_to_linear(float encoded) {
-  const double c = std::clamp(static_cast<double>(encoded), 0.0, 1.0);
-  return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+float clamped_srgb_to_linear(float encoded) {
+  return static_cast<float>(
+      core::srgb_to_linear(std::clamp(static_cast<double>(encoded), 0.0, 1.0)));
 }
 
 /// A float ImageBuf of `channels` channels filled by `decode(values of one pixel, out)`.
@@ -250,7 +251,7 @@ TextureSet read_texture_set(const fs::path& location, const std::string& name) {
         color_spaces["basecolor"].is_string() &&
         (color_spaces["basecolor"] == "linear" || color_spaces["basecolor"] == "Linear"));
   set.basecolor = decoded_image(basecolor, 3, [srgb](const float* in, float* out) {
-    for (int c = 0; c < 3; ++c) out[c] = srgb ? srgb_to_linear(in[c]) : in[c];
+    for (int c = 0; c < 3; ++c) out[c] = srgb ? clamped_srgb_to_linear(in[c]) : in[c];
   });
 
   const nlohmann::json encoding = manifest.value("height_encoding", nlohmann::json::object());

@@ -17,6 +17,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "texgen/core/error.hpp"
+#include "texgen/core/srgb.hpp"
 #include "texgen/core/staged_files.hpp"
 #include "texgen/core/text_file.hpp"
 #include "texgen/core/texture_set.hpp"
@@ -236,8 +237,7 @@ void check_map_files(const std::vector<Tile>& tiles) {
 
 /// The stored 8-bit sRGB value k back to the linear value the writer encodes to k again.
 float srgb8_to_linear(int k) {
-  const double c = k / 255.0;
-  return static_cast<float>(c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4));
+  return static_cast<float>(srgb_to_linear(k / 255.0));
 }
 
 /// Reads rows of the tiles' files on demand (one reader at a time), keeping each file open

@@ -116,8 +116,7 @@ nlohmann::json level_table(const core::TextureSet& set, int threads, int repeats
   for (int level = 0; level <= 9; ++level) {
     core::TextureSetWriteOptions options;
     options.png_compression = level;
-    const auto [seconds, bytes] = time_write(set, threads, repeats, dir, options);
-    (void)bytes;
+    const double seconds = time_write(set, threads, repeats, dir, options).first;
     png.push_back({{"level", level},
                    {"write_s", seconds},
                    {"basecolor_bytes", map_bytes("_basecolor.png")},
@@ -128,8 +127,7 @@ nlohmann::json level_table(const core::TextureSet& set, int threads, int repeats
   for (const char* compression : {"none", "rle", "zips", "zip", "piz"}) {
     core::TextureSetWriteOptions options;
     options.exr_compression = compression;
-    const auto [seconds, bytes] = time_write(set, threads, repeats, dir, options);
-    (void)bytes;
+    const double seconds = time_write(set, threads, repeats, dir, options).first;
     exr.push_back({{"compression", compression},
                    {"write_s", seconds},
                    {"displacement_bytes", map_bytes("_displacement.exr")}});

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <vector>
 
 #include <tbb/blocked_range.h>
@@ -144,31 +145,30 @@ std::vector<PointSetThroughput> measure_point_sets(const procedural::NoiseSpec& 
                                                    const ThroughputSetup& setup,
                                                    const std::function<void()>& after_round) {
   std::vector<Outputs> outputs;
-  outputs.reserve(sets.size());
+  outputs.reserve(sets.size());  // the workloads keep references into it
   std::vector<std::vector<float>> peers(sets.size());
   std::vector<std::function<void()>> workloads;
-  std::vector<int> libnoise_index(sets.size(), -1);
+  // Per set, the index of its batch workload and of its libnoise one (none: -1).
+  std::vector<std::pair<std::size_t, int>> index;
   for (std::size_t s = 0; s < sets.size(); ++s) {
     outputs.emplace_back(sets[s]->size(), false);
+    index.emplace_back(workloads.size(), -1);
     workloads.push_back(
         serial_batches(spec, *sets[s], setup.batch_size, setup.batch_passes, outputs.back()));
-    auto libnoise = libnoise_workload(spec, *sets[s], peers[s]);
-    if (libnoise) {
-      libnoise_index[s] = static_cast<int>(workloads.size());
+    if (auto libnoise = libnoise_workload(spec, *sets[s], peers[s])) {
+      index.back().second = static_cast<int>(workloads.size());
       workloads.push_back(std::move(libnoise));
     }
   }
   const std::vector<double> seconds =
       interleaved_median_seconds(setup.repeats, workloads, after_round);
   std::vector<PointSetThroughput> results(sets.size());
-  std::size_t w = 0;
   for (std::size_t s = 0; s < sets.size(); ++s) {
+    const auto [batch, libnoise] = index[s];
     const std::size_t samples = sets[s]->size() * static_cast<std::size_t>(setup.batch_passes);
-    results[s].batch_1t = msps(samples, seconds[w]);
-    w = libnoise_index[s] >= 0 ? w + 2 : w + 1;
-    if (libnoise_index[s] >= 0) {
-      results[s].libnoise_1t =
-          msps(sets[s]->size(), seconds[static_cast<std::size_t>(libnoise_index[s])]);
+    results[s].batch_1t = msps(samples, seconds[batch]);
+    if (libnoise >= 0) {
+      results[s].libnoise_1t = msps(sets[s]->size(), seconds[static_cast<std::size_t>(libnoise)]);
     }
   }
   return results;

@@ -13,10 +13,6 @@ namespace {
 
 using Triangle = std::array<std::uint32_t, 3>;
 
-double cross2(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
-  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-}
-
 // Inside or on the boundary of the counter-clockwise triangle abc.
 bool in_triangle(const glm::dvec2& p, const glm::dvec2& a, const glm::dvec2& b,
                  const glm::dvec2& c) {

@@ -14,6 +14,11 @@
 
 namespace texgen::surfaces::detail {
 
+/// Twice the signed area of the triangle abc: > 0 when it turns counter-clockwise.
+inline double cross2(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
+  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+}
+
 /// Triangles (indices into `corners`, counter-clockwise) covering the counter-clockwise
 /// polygon `corners` (at least 3): always corners.size() - 2 of them. The walk starts at
 /// corner 1 and, after each ear, goes on at the corner after it, so runs of convex corners

@@ -19,10 +19,6 @@ std::vector<Triangle> fan(std::size_t n) {
   return out;
 }
 
-double cross2(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& c) {
-  return (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
-}
-
 }  // namespace
 
 std::vector<Triangle> triangulate_polygon(std::span<const glm::dvec3> corners) {

@@ -8,6 +8,7 @@
 
 #include "texgen/core/error.hpp"
 #include "texgen/core/memory_budget.hpp"
+#include "texgen/core/srgb.hpp"
 
 namespace texgen::surfaces {
 
@@ -30,11 +31,7 @@ OIIO::ImageBuf load_environment(const std::string& path) {
   rgb.chend = 3;
   file.get_pixels(rgb, OIIO::TypeDesc::FLOAT, values.data());
   if (stored == OIIO::TypeDesc::UINT8 || stored == OIIO::TypeDesc::UINT16) {
-    for (float& v : values) {
-      v = v <= 0.04045f
-              ? v / 12.92f
-              : static_cast<float>(std::pow((static_cast<double>(v) + 0.055) / 1.055, 2.4));
-    }
+    for (float& v : values) v = static_cast<float>(core::srgb_to_linear(v));
   }
   linear.set_pixels(linear.roi(), OIIO::TypeDesc::FLOAT, values.data());
   return linear;

@@ -3,13 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "texgen/core/srgb.hpp"
+
 namespace texgen::synthesis::detail {
 namespace {
-
-float srgb_to_linear(float encoded) {
-  const double v = encoded;
-  return static_cast<float>(v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4));
-}
 
 std::vector<float> pixels_of(const OIIO::ImageBuf& image) {
   std::vector<float> out(static_cast<std::size_t>(image.spec().width) * image.spec().height *
@@ -40,7 +37,7 @@ std::size_t MapSampler::index(int x, int y) const {
 MapSampler::MapSampler(const SynthesizedMaps& maps, MapPlacement placement, MapEdges edges)
     : width_(maps.color.spec().width), height_(maps.color.spec().height), edges_(edges) {
   color_ = pixels_of(maps.color);
-  for (float& v : color_) v = srgb_to_linear(v);
+  for (float& v : color_) v = static_cast<float>(core::srgb_to_linear(v));
   const std::vector<float> h = pixels_of(maps.height);
   const float scale = static_cast<float>(2.0 * placement.relief * placement.texel_size);
   height_map_.resize(h.size());
