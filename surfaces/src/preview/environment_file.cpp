@@ -31,7 +31,7 @@ OIIO::ImageBuf load_environment(const std::string& path) {
   rgb.chend = 3;
   file.get_pixels(rgb, OIIO::TypeDesc::FLOAT, values.data());
   if (stored == OIIO::TypeDesc::UINT8 || stored == OIIO::TypeDesc::UINT16) {
-    for (float& v : values) v = static_cast<float>(core::srgb_to_linear(v));
+    for (float& v : values) v = static_cast<float>(core::srgb_to_linear(static_cast<double>(v)));
   }
   linear.set_pixels(linear.roi(), OIIO::TypeDesc::FLOAT, values.data());
   return linear;

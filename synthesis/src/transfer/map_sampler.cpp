@@ -37,7 +37,7 @@ std::size_t MapSampler::index(int x, int y) const {
 MapSampler::MapSampler(const SynthesizedMaps& maps, MapPlacement placement, MapEdges edges)
     : width_(maps.color.spec().width), height_(maps.color.spec().height), edges_(edges) {
   color_ = pixels_of(maps.color);
-  for (float& v : color_) v = static_cast<float>(core::srgb_to_linear(v));
+  for (float& v : color_) v = static_cast<float>(core::srgb_to_linear(static_cast<double>(v)));
   const std::vector<float> h = pixels_of(maps.height);
   const float scale = static_cast<float>(2.0 * placement.relief * placement.texel_size);
   height_map_.resize(h.size());
